@@ -1,0 +1,242 @@
+"""The ``uavugv`` command line: plan, generate, verify, demo.
+
+Units at this edge: capacity in kJ, speeds in m/s, tables in minutes and MJ.
+Every user error prints one line ``uavugv: error: ...`` and exits 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .errors import InfeasibleError, InputError
+from .generate import FREE_PRESETS, free_scenario, road_scenario
+from .io import read_scenario, write_scenario
+from .plan import Plan, read_json
+from .planner import METHODS, PlannerOptions, plan
+from .scenario import Scenario
+from .vehicles import UAV, UGV, RechargeModel
+from .verify import verify
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2, as for every user error
+        self.exit(2, f"uavugv: error: {message} (see uavugv -h)\n")
+
+
+def _positive(kind):
+    def parse(text):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"{text!r} is not a number"
+            ) from None
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"must be positive, got {text}")
+        return value
+
+    return parse
+
+
+def _vehicle_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--capacity", type=_positive(float), default=287.7,
+                   metavar="KJ", help="UAV battery, kJ (default 287.7)")
+    p.add_argument("--uav-speed", type=_positive(float), default=10.0584,
+                   metavar="M/S", help="UAV speed (default 10.0584)")
+    p.add_argument("--ugv-speed", type=_positive(float), default=4.572,
+                   metavar="M/S", help="UGV speed (default 4.572)")
+    p.add_argument("--recharge", choices=("rate", "constant"),
+                   default="rate", help="recharge model (default rate: "
+                   "311 W; constant: 900 s)")
+    p.add_argument("--reserve", type=float, default=0.0, metavar="FRACTION",
+                   help="fraction of the battery never used (default 0)")
+
+
+def _vehicles(args) -> tuple[UAV, UGV]:
+    uav = UAV(
+        speed=args.uav_speed,
+        capacity=args.capacity * 1000.0,
+        reserve_fraction=args.reserve,
+        recharge=RechargeModel(args.recharge),
+    )
+    return uav, UGV(speed=args.ugv_speed)
+
+
+def _scenario(args, uav: UAV) -> Scenario:
+    name = args.scenario
+    if name in FREE_PRESETS and not Path(name).exists():
+        if args.road:
+            return road_scenario(name, args.road, seed=args.seed)
+        return free_scenario(name, seed=args.seed, uav=uav)
+    return read_scenario(name)
+
+
+def _table(rows, baseline: Plan | None) -> str:
+    head = (
+        f"{'method':<14}{'mission min':>12}{'energy MJ':>11}{'stops':>7}"
+        f"{'flights':>9}{'time vs ugv-only':>18}{'compute s':>11}"
+    )
+    lines = [head, "-" * len(head)]
+    for p in rows:
+        m = p.metrics
+        if baseline is None or p is baseline:
+            vs = "n/a" if baseline is None else "-"
+        else:
+            gain = 1 - m.mission_time / baseline.metrics.mission_time
+            vs = f"{100 * gain:+.1f} %"
+        lines.append(
+            f"{p.method:<14}{m.mission_time / 60:>12.1f}"
+            f"{m.total_energy / 1e6:>11.2f}{len(p.stops):>7}"
+            f"{m.flights:>9}{vs:>18}{p.info.get('compute_time', 0):>11.1f}"
+        )
+    return "\n".join(lines)
+
+
+def _try_baseline(scenario, uav, ugv, options) -> Plan | None:
+    try:
+        return plan(scenario, "ugv-only", uav=uav, ugv=ugv, options=options)
+    except InfeasibleError:
+        return None
+
+
+def cmd_plan(args) -> int:
+    uav, ugv = _vehicles(args)
+    scenario = _scenario(args, uav)
+    options = PlannerOptions(
+        time_limit=args.time_limit, allow_ride=not args.no_ride
+    )
+    result = plan(scenario, args.method, uav=uav, ugv=ugv, options=options)
+    report = verify(result)
+    baseline = (
+        result
+        if args.method == "ugv-only"
+        else _try_baseline(scenario, uav, ugv, options)
+    )
+    print(scenario.describe())
+    rows = [result] if baseline in (None, result) else [result, baseline]
+    print(_table(rows, baseline))
+    if args.out:
+        result.save(args.out)
+        print(f"plan written to {args.out}")
+    if not report.ok:
+        print(f"the plan FAILS verification: {report}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def cmd_generate(args) -> int:
+    if args.road:
+        scenario = road_scenario(args.scale, args.road, seed=args.seed)
+    elif args.scale_factor is not None:
+        scenario = free_scenario(
+            args.scale_factor, args.points, seed=args.seed
+        )
+    else:
+        scenario = free_scenario(args.scale, args.points, seed=args.seed)
+    write_scenario(scenario, args.out)
+    print(f"{scenario.describe()}: written to {args.out}")
+    return 0
+
+
+def cmd_verify(args) -> int:
+    failed = 0
+    for path in args.plans:
+        report = verify(read_json(path))
+        print(f"{path}: {report}")
+        failed += not report.ok
+    return 1 if failed else 0
+
+
+def cmd_demo(args) -> int:
+    out = Path(args.out)
+    uav, ugv = UAV(), UGV()
+    scenario = free_scenario("medium", seed=args.seed, uav=uav)
+    options = PlannerOptions(time_limit=args.time_limit)
+    print(f"demo: {scenario.describe()}")
+    plans = []
+    for method in ("ugv-only", "paper-greedy", "paper-cp"):
+        print(f"  planning with {method} ...", flush=True)
+        plans.append(
+            plan(scenario, method, uav=uav, ugv=ugv, options=options)
+        )
+    print(_table(plans, plans[0]))
+    write_scenario(scenario, out / "scenario.json")
+    bad = 0
+    for p in plans:
+        path = p.save(out / f"plan-{p.method}.json")
+        report = verify(read_json(path))
+        print(f"{path}: {report}")
+        bad += not report.ok
+    return 1 if bad else 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="uavugv",
+        description="Plan cooperative UAV-UGV missions (Mondal et al.'s "
+        "MSC / E-VRPTW framework) and verify plans.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True,
+                                parser_class=_Parser)
+
+    p = sub.add_parser("plan", help="plan a mission for a scenario")
+    p.add_argument("scenario", help="a scenario file, or small, medium or "
+                   "large for a generated one")
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of a generated scenario (default 0)")
+    p.add_argument("--road", choices=("A", "B"),
+                   help="generate a road scenario of this type instead")
+    p.add_argument("--method", choices=METHODS, default="paper-cp",
+                   help="planning method (default paper-cp)")
+    p.add_argument("--time-limit", type=_positive(float), default=120.0,
+                   metavar="S", help="planning budget, s (default 120)")
+    p.add_argument("--no-ride", action="store_true",
+                   help="forbid the UAV to ride on the UGV")
+    p.add_argument("--out", metavar="PLAN.json", help="write the plan")
+    _vehicle_args(p)
+    p.set_defaults(run=cmd_plan)
+
+    g = sub.add_parser("generate", help="write a generated scenario")
+    g.add_argument("scale", nargs="?", default="small",
+                   choices=sorted(FREE_PRESETS))
+    g.add_argument("--scale-factor", type=_positive(float),
+                   help="free terrain with this scale factor instead")
+    g.add_argument("--points", type=_positive(int),
+                   help="number of points (free terrain)")
+    g.add_argument("--road", choices=("A", "B"),
+                   help="a road scenario of this type")
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--out", required=True, metavar="SCENARIO.json")
+    g.set_defaults(run=cmd_generate)
+
+    v = sub.add_parser("verify", help="check plan files against MODEL.md")
+    v.add_argument("plans", nargs="+", metavar="PLAN.json")
+    v.set_defaults(run=cmd_verify)
+
+    d = sub.add_parser("demo", help="the main job: plan a generated medium "
+                       "scenario with every method and write the plans")
+    d.add_argument("--out", default="demo-out", metavar="DIR")
+    d.add_argument("--seed", type=int, default=0)
+    d.add_argument("--time-limit", type=_positive(float), default=120.0,
+                   metavar="S")
+    d.set_defaults(run=cmd_demo)
+    return parser
+
+
+def main(argv=None) -> int:
+    """Run the command line; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except InputError as exc:
+        print(f"uavugv: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("uavugv: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

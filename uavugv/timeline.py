@@ -1,0 +1,149 @@
+"""Builds the two vehicles' timelines leg by leg.
+
+Planners say what happens ("the UGV drives this path", "the UAV flies this
+route", "the UAV recharges to full"); the builder keeps both clocks, the
+UAV's fuel and the legs contiguous, so that every planner writes timelines
+of the same shape.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .plan import Leg, Point
+from .vehicles import UAV, UGV
+
+
+def _length(path) -> float:
+    return sum(
+        math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:])
+    )
+
+
+class MissionBuilder:
+    """Appends legs to the UAV's and the UGV's timelines.
+
+    Both vehicles start at ``depot`` at t = 0, the UAV full.
+    """
+
+    def __init__(self, depot: Point, uav: UAV, ugv: UGV) -> None:
+        self.depot = (float(depot[0]), float(depot[1]))
+        self.uav = uav
+        self.ugv = ugv
+        self.uav_legs: list[Leg] = []
+        self.ugv_legs: list[Leg] = []
+        self.uav_time = 0.0
+        self.ugv_time = 0.0
+        self.uav_at = self.depot
+        self.ugv_at = self.depot
+        self.fuel = uav.capacity
+
+    # UGV -------------------------------------------------------------
+    def ugv_drive(self, path, visits=()) -> tuple[float, float]:
+        """Drive ``path`` (starting where the UGV is); returns (t0, t1)."""
+        path = tuple((float(x), float(y)) for x, y in path)
+        assert path[0] == self.ugv_at, (path[0], self.ugv_at)
+        t0 = self.ugv_time
+        t1 = t0 + _length(path) / self.ugv.speed
+        if len(path) > 1 and t1 > t0:
+            self.ugv_legs.append(Leg("drive", t0, t1, path, tuple(visits)))
+        elif visits:
+            self._ugv_visit_here(visits)
+        self.ugv_time, self.ugv_at = t1, path[-1]
+        return t0, t1
+
+    def _ugv_visit_here(self, visits) -> None:
+        if self.ugv_legs and self.ugv_legs[-1].end == self.ugv_at:
+            last = self.ugv_legs[-1]
+            self.ugv_legs[-1] = Leg(
+                last.mode, last.t0, last.t1, last.path,
+                last.visits + tuple(visits),
+            )
+        else:
+            t = self.ugv_time
+            self.ugv_legs.append(
+                Leg("wait", t, t, (self.ugv_at,), tuple(visits))
+            )
+
+    def ugv_wait_until(self, t: float) -> None:
+        """Stand still until ``t`` (nothing if ``t`` is not later)."""
+        if t > self.ugv_time:
+            self.ugv_legs.append(
+                Leg("wait", self.ugv_time, t, (self.ugv_at,))
+            )
+            self.ugv_time = t
+
+    # UAV -------------------------------------------------------------
+    def uav_fly(self, path, visits=()) -> tuple[float, float]:
+        """Fly ``path`` straight at cruise speed; returns (t0, t1)."""
+        path = tuple((float(x), float(y)) for x, y in path)
+        assert path[0] == self.uav_at, (path[0], self.uav_at)
+        t0 = self.uav_time
+        duration = _length(path) / self.uav.speed
+        t1 = t0 + duration
+        fuel1 = self.fuel - self.uav.power * duration
+        self.uav_legs.append(
+            Leg("fly", t0, t1, path, tuple(visits), self.fuel, fuel1)
+        )
+        self.uav_time, self.uav_at, self.fuel = t1, path[-1], fuel1
+        return t0, t1
+
+    def uav_wait_until(self, t: float) -> None:
+        """Stay landed until ``t`` (nothing if ``t`` is not later)."""
+        if t > self.uav_time:
+            self.uav_legs.append(
+                Leg(
+                    "wait", self.uav_time, t, (self.uav_at,), (),
+                    self.fuel, self.fuel,
+                )
+            )
+            self.uav_time = t
+
+    def uav_recharge(self, energy: float | None = None) -> float:
+        """Recharge by ``energy`` J (default: to full); returns the end.
+
+        The caller makes sure the UGV stands here (or this is the depot)
+        for the whole recharge.
+        """
+        room = self.uav.capacity - self.fuel
+        energy = room if energy is None else min(energy, room)
+        duration = self.uav.recharge.duration(energy)
+        if self.uav.recharge.model == "constant" and energy > 0:
+            energy = room  # a constant-time recharge always fills up
+        if duration <= 0:
+            return self.uav_time
+        t0, t1 = self.uav_time, self.uav_time + duration
+        fuel1 = self.fuel + energy
+        self.uav_legs.append(
+            Leg("recharge", t0, t1, (self.uav_at,), (), self.fuel, fuel1)
+        )
+        self.uav_time, self.fuel = t1, fuel1
+        return t1
+
+    def uav_ride(self, t0: float, t1: float) -> None:
+        """Ride on the UGV through its legs from ``t0`` to ``t1``.
+
+        The UAV must be where the UGV is at ``t0``; the ride copies the UGV
+        legs of that interval exactly (MODEL.md).
+        """
+        self.uav_wait_until(t0)
+        assert self.uav_time == t0, (self.uav_time, t0)
+        for leg in self.ugv_legs:
+            if leg.t0 >= t0 and leg.t1 <= t1 and leg.t1 > leg.t0:
+                assert leg.start == self.uav_at, (leg.start, self.uav_at)
+                self.uav_legs.append(
+                    Leg(
+                        "ride", leg.t0, leg.t1, leg.path, (),
+                        self.fuel, self.fuel,
+                    )
+                )
+                self.uav_at = leg.end
+        self.uav_time = t1
+
+    def legs(self) -> tuple[tuple[Leg, ...], tuple[Leg, ...]]:
+        """The finished timelines (a stationary leg for an idle vehicle)."""
+        uav = self.uav_legs or [
+            Leg("wait", 0.0, 0.0, (self.depot,), (), self.fuel, self.fuel)
+        ]
+        ugv = self.ugv_legs or [Leg("wait", 0.0, 0.0, (self.depot,))]
+        return tuple(uav), tuple(ugv)
