@@ -40,13 +40,13 @@ def line_road() -> Scenario:
     nodes = np.c_[np.linspace(0, 20000, 11), np.zeros(11)]
     edges = np.c_[np.arange(10), np.arange(1, 11)]
     points = np.vstack([nodes[[3, 7, 10]], [[6000, 3000], [15000, -5000]]])
-    return Scenario((0.0, 0.0), points, RoadNetwork(nodes, edges),
-                    name="line")
+    return Scenario((0.0, 0.0), points, RoadNetwork(nodes, edges), name="line")
 
 
 @pytest.fixture
 def tiny_free(request) -> Scenario:
     """Seven random points on a 16 km map (seeded)."""
     rng = np.random.default_rng(7)
-    return Scenario((8000.0, 8000.0), rng.uniform(0, 16000, (7, 2)),
-                    name="tiny")
+    return Scenario(
+        (8000.0, 8000.0), rng.uniform(0, 16000, (7, 2)), name="tiny"
+    )

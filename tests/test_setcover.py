@@ -10,7 +10,7 @@ from uavugv.setcover import cpsat_set_cover, greedy_set_cover
 
 def brute_force(cover):
     """Minimum size and every minimum stop set (the depot always in)."""
-    n, k = cover.shape
+    k = cover.shape[1]
     for size in range(0, k):
         found = [
             (0, *rest)

@@ -41,17 +41,40 @@ def _positive(kind):
 
 
 def _vehicle_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--capacity", type=_positive(float), default=287.7,
-                   metavar="KJ", help="UAV battery, kJ (default 287.7)")
-    p.add_argument("--uav-speed", type=_positive(float), default=10.0584,
-                   metavar="M/S", help="UAV speed (default 10.0584)")
-    p.add_argument("--ugv-speed", type=_positive(float), default=4.572,
-                   metavar="M/S", help="UGV speed (default 4.572)")
-    p.add_argument("--recharge", choices=("rate", "constant"),
-                   default="rate", help="recharge model (default rate: "
-                   "311 W; constant: 900 s)")
-    p.add_argument("--reserve", type=float, default=0.0, metavar="FRACTION",
-                   help="fraction of the battery never used (default 0)")
+    p.add_argument(
+        "--capacity",
+        type=_positive(float),
+        default=287.7,
+        metavar="KJ",
+        help="UAV battery, kJ (default 287.7)",
+    )
+    p.add_argument(
+        "--uav-speed",
+        type=_positive(float),
+        default=10.0584,
+        metavar="M/S",
+        help="UAV speed (default 10.0584)",
+    )
+    p.add_argument(
+        "--ugv-speed",
+        type=_positive(float),
+        default=4.572,
+        metavar="M/S",
+        help="UGV speed (default 4.572)",
+    )
+    p.add_argument(
+        "--recharge",
+        choices=("rate", "constant"),
+        default="rate",
+        help="recharge model (default rate: 311 W; constant: 900 s)",
+    )
+    p.add_argument(
+        "--reserve",
+        type=float,
+        default=0.0,
+        metavar="FRACTION",
+        help="fraction of the battery never used (default 0)",
+    )
 
 
 def _vehicles(args) -> tuple[UAV, UGV]:
@@ -158,9 +181,7 @@ def cmd_demo(args) -> int:
     plans = []
     for method in ("ugv-only", "paper-greedy", "paper-cp"):
         print(f"  planning with {method} ...", flush=True)
-        plans.append(
-            plan(scenario, method, uav=uav, ugv=ugv, options=options)
-        )
+        plans.append(plan(scenario, method, uav=uav, ugv=ugv, options=options))
     print(_table(plans, plans[0]))
     write_scenario(scenario, out / "scenario.json")
     bad = 0
@@ -178,35 +199,63 @@ def build_parser() -> argparse.ArgumentParser:
         description="Plan cooperative UAV-UGV missions (Mondal et al.'s "
         "MSC / E-VRPTW framework) and verify plans.",
     )
-    sub = parser.add_subparsers(dest="command", required=True,
-                                parser_class=_Parser)
+    sub = parser.add_subparsers(
+        dest="command", required=True, parser_class=_Parser
+    )
 
     p = sub.add_parser("plan", help="plan a mission for a scenario")
-    p.add_argument("scenario", help="a scenario file, or small, medium or "
-                   "large for a generated one")
-    p.add_argument("--seed", type=int, default=0,
-                   help="seed of a generated scenario (default 0)")
-    p.add_argument("--road", choices=("A", "B"),
-                   help="generate a road scenario of this type instead")
-    p.add_argument("--method", choices=METHODS, default="paper-cp",
-                   help="planning method (default paper-cp)")
-    p.add_argument("--time-limit", type=_positive(float), default=120.0,
-                   metavar="S", help="planning budget, s (default 120)")
-    p.add_argument("--no-ride", action="store_true",
-                   help="forbid the UAV to ride on the UGV")
+    p.add_argument(
+        "scenario",
+        help="a scenario file, or small, medium or large for a generated one",
+    )
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="seed of a generated scenario (default 0)",
+    )
+    p.add_argument(
+        "--road",
+        choices=("A", "B"),
+        help="generate a road scenario of this type instead",
+    )
+    p.add_argument(
+        "--method",
+        choices=METHODS,
+        default="paper-cp",
+        help="planning method (default paper-cp)",
+    )
+    p.add_argument(
+        "--time-limit",
+        type=_positive(float),
+        default=120.0,
+        metavar="S",
+        help="planning budget, s (default 120)",
+    )
+    p.add_argument(
+        "--no-ride",
+        action="store_true",
+        help="forbid the UAV to ride on the UGV",
+    )
     p.add_argument("--out", metavar="PLAN.json", help="write the plan")
     _vehicle_args(p)
     p.set_defaults(run=cmd_plan)
 
     g = sub.add_parser("generate", help="write a generated scenario")
-    g.add_argument("scale", nargs="?", default="small",
-                   choices=sorted(FREE_PRESETS))
-    g.add_argument("--scale-factor", type=_positive(float),
-                   help="free terrain with this scale factor instead")
-    g.add_argument("--points", type=_positive(int),
-                   help="number of points (free terrain)")
-    g.add_argument("--road", choices=("A", "B"),
-                   help="a road scenario of this type")
+    g.add_argument(
+        "scale", nargs="?", default="small", choices=sorted(FREE_PRESETS)
+    )
+    g.add_argument(
+        "--scale-factor",
+        type=_positive(float),
+        help="free terrain with this scale factor instead",
+    )
+    g.add_argument(
+        "--points", type=_positive(int), help="number of points (free terrain)"
+    )
+    g.add_argument(
+        "--road", choices=("A", "B"), help="a road scenario of this type"
+    )
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--out", required=True, metavar="SCENARIO.json")
     g.set_defaults(run=cmd_generate)
@@ -215,12 +264,16 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("plans", nargs="+", metavar="PLAN.json")
     v.set_defaults(run=cmd_verify)
 
-    d = sub.add_parser("demo", help="the main job: plan a generated medium "
-                       "scenario with every method and write the plans")
+    d = sub.add_parser(
+        "demo",
+        help="the main job: plan a generated medium "
+        "scenario with every method and write the plans",
+    )
     d.add_argument("--out", default="demo-out", metavar="DIR")
     d.add_argument("--seed", type=int, default=0)
-    d.add_argument("--time-limit", type=_positive(float), default=120.0,
-                   metavar="S")
+    d.add_argument(
+        "--time-limit", type=_positive(float), default=120.0, metavar="S"
+    )
     d.set_defaults(run=cmd_demo)
     return parser
 

@@ -117,7 +117,10 @@ class Ground:
         seg = pb - pa
         length2 = float(seg @ seg)
         rel = scenario.points - pa
-        s = np.clip(rel @ seg / length2, 0.0, 1.0) if length2 else 0 * rel[:, 0]
+        if length2:
+            s = np.clip(rel @ seg / length2, 0.0, 1.0)
+        else:
+            s = np.zeros(len(rel))
         foot = pa + s[:, None] * seg
         gap = np.hypot(*(scenario.points - foot).T)
         on = np.flatnonzero(gap <= SAME_PLACE)
@@ -127,11 +130,12 @@ class Ground:
             vertex = tuple(map(float, foot[i]))
             # Snap to the ends so that no needless tiny segment appears.
             for snap in (start, end):
-                if np.hypot(vertex[0] - snap[0], vertex[1] - snap[1]) <= (
-                    SAME_PLACE
-                ) and np.hypot(
-                    *(scenario.points[i] - np.asarray(snap))
-                ) <= SAME_PLACE:
+                if (
+                    np.hypot(vertex[0] - snap[0], vertex[1] - snap[1])
+                    <= (SAME_PLACE)
+                    and np.hypot(*(scenario.points[i] - np.asarray(snap)))
+                    <= SAME_PLACE
+                ):
                     vertex = snap
             if vertex != path[-1]:
                 path.append(vertex)

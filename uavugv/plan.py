@@ -350,8 +350,7 @@ def load_plan(path) -> Plan:
     data = read_json(path)
     if data.get("format") != FORMAT:
         raise InputError(
-            f"{path}: not a {FORMAT} file (format is "
-            f"{data.get('format')!r})"
+            f"{path}: not a {FORMAT} file (format is {data.get('format')!r})"
         )
     return Plan.from_dict(data)
 

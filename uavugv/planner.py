@@ -79,8 +79,7 @@ class PlannerOptions:
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and value > 0):
                 raise InputError(
-                    f"{name.replace('_', ' ')} must be positive, got "
-                    f"{value!r}"
+                    f"{name.replace('_', ' ')} must be positive, got {value!r}"
                 )
         for name in (
             "max_cover_sets",
@@ -206,8 +205,11 @@ def _ugv_only(ground, uav, ugv, options, budget) -> Plan:
         "ugv-only",
         info={
             "stops": [],
-            "tour": {"method": tour.method, "optimal": tour.optimal,
-                     "seconds": tour.seconds},
+            "tour": {
+                "method": tour.method,
+                "optimal": tour.optimal,
+                "seconds": tour.seconds,
+            },
         },
     )
 
@@ -372,8 +374,11 @@ def paper_mission(
             "stops": [list(map(float, sites[s])) for s in order[1:]],
             "stop_sites": order,
             "ugv_points": sorted(ugv_visited),
-            "tour": {"method": tour.method, "optimal": tour.optimal,
-                     "seconds": tour.seconds},
+            "tour": {
+                "method": tour.method,
+                "optimal": tour.optimal,
+                "seconds": tour.seconds,
+            },
             "subproblems": report,
         },
     )

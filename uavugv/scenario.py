@@ -63,7 +63,9 @@ class RoadNetwork:
         try:
             edges = np.asarray(self.edges)
         except (TypeError, ValueError):
-            raise InputError("road_edges must be a list of [i, j] pairs")
+            raise InputError(
+                "road_edges must be a list of [i, j] pairs"
+            ) from None
         if edges.size == 0:
             edges = np.zeros((0, 2), dtype=np.int64)
         if edges.ndim != 2 or edges.shape[1] != 2:
@@ -76,9 +78,7 @@ class RoadNetwork:
                 np.issubdtype(edges.dtype, np.number)
                 and np.all(np.mod(edges, 1) == 0)
             ):
-                raise InputError(
-                    "road_edges must hold integer node indices"
-                )
+                raise InputError("road_edges must hold integer node indices")
             edges = edges.astype(np.int64)
         for k, (i, j) in enumerate(edges.tolist()):
             for end in (i, j):
@@ -171,9 +171,7 @@ class Scenario:
 
     def __post_init__(self) -> None:
         depot = _as_points("depot", [self.depot], allow_empty=False)[0]
-        object.__setattr__(
-            self, "depot", (float(depot[0]), float(depot[1]))
-        )
+        object.__setattr__(self, "depot", (float(depot[0]), float(depot[1])))
         object.__setattr__(self, "points", _as_points("points", self.points))
         if self.road is not None:
             node, gap = self.road.nearest_node(self.depot)

@@ -85,8 +85,11 @@ def coverage_matrix(ground: Ground, radius: float) -> np.ndarray:
             f"{dist[i, k] / 1000:.2f} km from the nearest stop candidate, "
             f"but the UAV can go at most {radius / 1000:.2f} km from a stop "
             f"and back (range {2 * radius / 1000:.2f} km)"
-            + (f"; {lost.size - 1} more points likewise" if lost.size > 1
-               else "")
+            + (
+                f"; {lost.size - 1} more points likewise"
+                if lost.size > 1
+                else ""
+            )
             + ": move the point, add a road node near it or raise the UAV "
             "capacity"
         )

@@ -27,6 +27,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
+from itertools import pairwise
 
 import numpy as np
 from ortools.constraint_solver import pywrapcp, routing_enums_pb2
@@ -80,9 +81,7 @@ class SortiePlan:
     @property
     def flights(self) -> int:
         """Number of flights (the first one counted if it visits points)."""
-        return (
-            bool(self.first) + len(self.origin_sorties) + len(self.sorties)
-        )
+        return bool(self.first) + len(self.origin_sorties) + len(self.sorties)
 
 
 def _flight_time(a, b, speed: float) -> float:
@@ -92,9 +91,7 @@ def _flight_time(a, b, speed: float) -> float:
 def route_time(start, route: Route, end, points: dict, speed: float) -> float:
     """Flight time of start -> points of ``route`` -> end, s."""
     stops = [start, *(points[i] for i in route), end]
-    return sum(
-        _flight_time(a, b, speed) for a, b in zip(stops, stops[1:])
-    )
+    return sum(_flight_time(a, b, speed) for a, b in pairwise(stops))
 
 
 def sortie_cost(
@@ -274,7 +271,9 @@ def solve_sorties(
     n_vehicles = 1 + n_o + n_d
     starts = [0] + [0] * n_o + [1] * n_d
     ends = [1] + [0] * n_o + [1] * n_d
-    manager = pywrapcp.RoutingIndexManager(len(nodes), n_vehicles, starts, ends)
+    manager = pywrapcp.RoutingIndexManager(
+        len(nodes), n_vehicles, starts, ends
+    )
     routing = pywrapcp.RoutingModel(manager)
     transit = routing.RegisterTransitMatrix(t.tolist())
     rate = uav.recharge.model == "rate"
@@ -297,7 +296,7 @@ def solve_sorties(
     routing.AddDimension(transit, 0, cap, True, "flight")
     flight = routing.GetDimensionOrDie("flight")
     flight.SetCumulVarSoftUpperBound(
-        routing.End(0), int(math.floor(drive_time * _US)), _COST_SCALE
+        routing.End(0), math.floor(drive_time * _US), _COST_SCALE
     )
 
     params = pywrapcp.DefaultRoutingSearchParameters()
@@ -346,7 +345,11 @@ def solve_sorties(
     start = pack([], o_init, d_init, "initial")
     if start.cost < found.cost:
         return SortiePlan(
-            start.first, start.origin_sorties, start.sorties, start.cost,
-            status, found.seconds,
+            start.first,
+            start.origin_sorties,
+            start.sorties,
+            start.cost,
+            status,
+            found.seconds,
         )
     return found

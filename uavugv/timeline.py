@@ -9,15 +9,14 @@ of the same shape.
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 
 from .plan import Leg, Point
 from .vehicles import UAV, UGV
 
 
 def _length(path) -> float:
-    return sum(
-        math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:])
-    )
+    return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in pairwise(path))
 
 
 class MissionBuilder:
@@ -56,7 +55,10 @@ class MissionBuilder:
         if self.ugv_legs and self.ugv_legs[-1].end == self.ugv_at:
             last = self.ugv_legs[-1]
             self.ugv_legs[-1] = Leg(
-                last.mode, last.t0, last.t1, last.path,
+                last.mode,
+                last.t0,
+                last.t1,
+                last.path,
                 last.visits + tuple(visits),
             )
         else:
@@ -68,9 +70,7 @@ class MissionBuilder:
     def ugv_wait_until(self, t: float) -> None:
         """Stand still until ``t`` (nothing if ``t`` is not later)."""
         if t > self.ugv_time:
-            self.ugv_legs.append(
-                Leg("wait", self.ugv_time, t, (self.ugv_at,))
-            )
+            self.ugv_legs.append(Leg("wait", self.ugv_time, t, (self.ugv_at,)))
             self.ugv_time = t
 
     # UAV -------------------------------------------------------------
@@ -93,8 +93,13 @@ class MissionBuilder:
         if t > self.uav_time:
             self.uav_legs.append(
                 Leg(
-                    "wait", self.uav_time, t, (self.uav_at,), (),
-                    self.fuel, self.fuel,
+                    "wait",
+                    self.uav_time,
+                    t,
+                    (self.uav_at,),
+                    (),
+                    self.fuel,
+                    self.fuel,
                 )
             )
             self.uav_time = t
@@ -133,8 +138,13 @@ class MissionBuilder:
                 assert leg.start == self.uav_at, (leg.start, self.uav_at)
                 self.uav_legs.append(
                     Leg(
-                        "ride", leg.t0, leg.t1, leg.path, (),
-                        self.fuel, self.fuel,
+                        "ride",
+                        leg.t0,
+                        leg.t1,
+                        leg.path,
+                        (),
+                        self.fuel,
+                        self.fuel,
                     )
                 )
                 self.uav_at = leg.end

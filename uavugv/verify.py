@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from itertools import pairwise
 
 from .plan import FORMAT, Leg, Metrics, Plan, compute_metrics
 
@@ -64,9 +65,7 @@ def _tclose(a: float, b: float) -> bool:
 
 
 def _length(path) -> float:
-    return sum(
-        math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in zip(path, path[1:])
-    )
+    return sum(math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in pairwise(path))
 
 
 def _finite(*values) -> bool:
@@ -133,8 +132,9 @@ def verify(data) -> Report:
             if leg.mode not in modes:
                 bad.append(f"{where}: mode {leg.mode!r} is not one of {modes}")
             if not _finite(leg.t0, leg.t1) or leg.t1 < leg.t0 - TIME_TOL:
-                bad.append(f"{where}: ends ({leg.t1}) before it starts "
-                           f"({leg.t0})")
+                bad.append(
+                    f"{where}: ends ({leg.t1}) before it starts ({leg.t0})"
+                )
             if not leg.path or not all(_finite(*p) for p in leg.path):
                 bad.append(f"{where}: empty or non-finite path")
                 continue
@@ -142,8 +142,10 @@ def verify(data) -> Report:
                 if not _tclose(leg.t0, 0.0):
                     bad.append(f"{where}: starts at t = {leg.t0}, not 0")
                 if not _close(leg.start, depot):
-                    bad.append(f"{where}: starts at {list(leg.start)}, not "
-                               "at the depot")
+                    bad.append(
+                        f"{where}: starts at {list(leg.start)}, not "
+                        "at the depot"
+                    )
             else:
                 prev = legs[k - 1]
                 if not _tclose(leg.t0, prev.t1):
@@ -157,19 +159,21 @@ def verify(data) -> Report:
                         f"before ends at {list(prev.end)} (a teleport)"
                     )
             if leg.mode in ("wait", "recharge") and len(leg.path) != 1:
-                bad.append(f"{where}: a stationary leg needs a one-point "
-                           "path")
+                bad.append(f"{where}: a stationary leg needs a one-point path")
             for i in leg.visits:
                 if not 0 <= i < len(points):
                     bad.append(f"{where}: visits unknown point {i}")
                 elif not any(
                     _close(points[i], p, VISIT_TOL) for p in leg.path
                 ):
-                    bad.append(f"{where}: visits point {i}, which is not on "
-                               "its path")
+                    bad.append(
+                        f"{where}: visits point {i}, which is not on its path"
+                    )
         if legs and legs[-1].path and not _close(legs[-1].end, depot):
-            bad.append(f"{name}: the last leg ends at {list(legs[-1].end)}, "
-                       "not at the depot")
+            bad.append(
+                f"{name}: the last leg ends at {list(legs[-1].end)}, "
+                "not at the depot"
+            )
 
     check_timeline("uav_legs", uav, UAV_MODES)
     check_timeline("ugv_legs", ugv, UGV_MODES)
@@ -189,13 +193,17 @@ def verify(data) -> Report:
                 ks = [node_at(p) for p in leg.path]
                 if None in ks:
                     p = leg.path[ks.index(None)]
-                    bad.append(f"{where}: drives through {list(p)}, which is "
-                               "no road node")
+                    bad.append(
+                        f"{where}: drives through {list(p)}, which is "
+                        "no road node"
+                    )
                 else:
-                    for a, b in zip(ks, ks[1:]):
+                    for a, b in pairwise(ks):
                         if a != b and (a, b) not in edges:
-                            bad.append(f"{where}: drives from road node {a} "
-                                       f"to {b}, which no edge joins")
+                            bad.append(
+                                f"{where}: drives from road node {a} "
+                                f"to {b}, which no edge joins"
+                            )
 
     def ugv_still_at(place, t0, t1) -> bool:
         """The UGV stands at ``place`` during all of [t0, t1]."""
@@ -248,20 +256,28 @@ def verify(data) -> Report:
             bad.append(f"{where}: fuel0 and fuel1 are required numbers")
             continue
         if k == 0 and abs(leg.fuel0 - capacity) > ENERGY_TOL:
-            bad.append(f"{where}: the UAV starts with {leg.fuel0:.1f} J, not "
-                       f"full ({capacity:.1f} J)")
+            bad.append(
+                f"{where}: the UAV starts with {leg.fuel0:.1f} J, not "
+                f"full ({capacity:.1f} J)"
+            )
         if fuel_prev is not None and abs(leg.fuel0 - fuel_prev) > ENERGY_TOL:
-            bad.append(f"{where}: fuel jumps from {fuel_prev:.1f} J to "
-                       f"{leg.fuel0:.1f} J between legs")
+            bad.append(
+                f"{where}: fuel jumps from {fuel_prev:.1f} J to "
+                f"{leg.fuel0:.1f} J between legs"
+            )
         fuel_prev = leg.fuel1
         for f in (leg.fuel0, leg.fuel1):
             if f < reserve - ENERGY_TOL:
-                bad.append(f"{where}: fuel {f:.1f} J is below the reserve "
-                           f"({reserve:.1f} J)")
+                bad.append(
+                    f"{where}: fuel {f:.1f} J is below the reserve "
+                    f"({reserve:.1f} J)"
+                )
                 break
             if f > capacity + ENERGY_TOL:
-                bad.append(f"{where}: fuel {f:.1f} J is above the capacity "
-                           f"({capacity:.1f} J)")
+                bad.append(
+                    f"{where}: fuel {f:.1f} J is above the capacity "
+                    f"({capacity:.1f} J)"
+                )
                 break
         if leg.mode == "fly":
             expected = _length(leg.path) / speed_a
@@ -343,6 +359,8 @@ def verify(data) -> Report:
         if not _finite(claimed[key]) or abs(claimed[key] - mine) > (
             1e-6 * max(1.0, abs(mine))
         ):
-            bad.append(f"metrics.{key} is {claimed[key]!r} but the legs "
-                       f"give {mine:.6g}")
+            bad.append(
+                f"metrics.{key} is {claimed[key]!r} but the legs "
+                f"give {mine:.6g}"
+            )
     return Report(tuple(bad), metrics)

@@ -1,0 +1,130 @@
+"""The command line: plan, generate, verify, demo; errors in one line."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from uavugv.cli import main
+
+
+def run(*args):
+    """Run the CLI in a fresh interpreter, as a user would."""
+    return subprocess.run(
+        [sys.executable, "-m", "uavugv", *args],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+
+
+def test_generate_plan_verify(tmp_path):
+    """generate -> plan --out -> verify, all exit 0 with a valid plan."""
+    scenario, out = tmp_path / "s.json", tmp_path / "p.json"
+    assert (
+        main(
+            [
+                "generate",
+                "small",
+                "--points",
+                "10",
+                "--seed",
+                "3",
+                "--out",
+                str(scenario),
+            ]
+        )
+        == 0
+    )
+    r = run(
+        "plan", str(scenario), "--method", "paper-greedy", "--out", str(out)
+    )
+    assert r.returncode == 0, r.stderr
+    assert "mission min" in r.stdout and "ugv-only" in r.stdout
+    assert json.loads(out.read_text())["format"] == "uavugv-plan/1"
+    r = run("verify", str(out))
+    assert r.returncode == 0 and "valid" in r.stdout
+
+
+def test_vehicle_options(tmp_path, capsys):
+    """Capacity, speeds and the recharge model reach the plan file."""
+    out = tmp_path / "p.json"
+    code = main(
+        [
+            "plan",
+            "small",
+            "--seed",
+            "1",
+            "--method",
+            "paper-greedy",
+            "--capacity",
+            "350",
+            "--recharge",
+            "constant",
+            "--uav-speed",
+            "12",
+            "--ugv-speed",
+            "5",
+            "--time-limit",
+            "30",
+            "--out",
+            str(out),
+        ]
+    )
+    assert code == 0
+    data = json.loads(out.read_text())
+    assert data["uav"]["capacity"] == 350_000
+    assert data["uav"]["recharge"] == {"model": "constant", "time": 900.0}
+    assert data["uav"]["speed"] == 12 and data["ugv"]["speed"] == 5
+
+
+def test_verify_reports_a_broken_plan(tmp_path):
+    """A corrupted plan fails verify with exit 1 and names the problem."""
+    out = tmp_path / "p.json"
+    assert (
+        main(["plan", "small", "--method", "ugv-only", "--out", str(out)]) == 0
+    )
+    data = json.loads(out.read_text())
+    data["ugv_legs"][0]["t1"] += 100
+    out.write_text(json.dumps(data))
+    r = run("verify", str(out))
+    assert r.returncode == 1 and "violation" in r.stdout
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["plan", "nofile.json"], "no such file"),
+        (["plan", "small", "--capacity", "-5"], "must be positive"),
+        (["plan", "small", "--ugv-speed", "0"], "must be positive"),
+        (["plan", "small", "--method", "teleport"], "invalid choice"),
+        (["verify", "nofile.json"], "no such file"),
+    ],
+)
+def test_user_errors_are_one_line(args, message):
+    """Bad input: exit 2, one line on stderr, no traceback."""
+    r = run(*args)
+    assert r.returncode == 2
+    assert message in r.stderr
+    assert "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_malformed_scenario_file(tmp_path):
+    """A truncated scenario file is a one-line error."""
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"depot": [0, 0], "targets": [[1, ')
+    r = run("plan", str(bad))
+    assert r.returncode == 2 and "truncated" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_demo_writes_verified_plans(tmp_path):
+    """The main job plans the medium scenario three ways, all valid."""
+    r = run("demo", "--out", str(tmp_path), "--time-limit", "60")
+    assert r.returncode == 0, r.stderr
+    for method in ("ugv-only", "paper-greedy", "paper-cp"):
+        assert (tmp_path / f"plan-{method}.json").exists()
+        assert method in r.stdout
+    assert r.stdout.count(": valid") == 3

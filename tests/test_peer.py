@@ -1,0 +1,18 @@
+"""The paper authors' own three scenarios (read from ../shared)."""
+
+import pytest
+from conftest import PEER, assert_valid
+
+from uavugv import plan
+from uavugv.io import read_scenario
+
+
+@pytest.mark.parametrize("name", ["small", "medium", "large"])
+def test_peer_scenario_paper_cp(name):
+    """paper-cp plans each authors' scenario and the plan verifies."""
+    path = PEER / f"{name}.json"
+    if not path.exists():
+        pytest.skip(f"{path} is absent (shared/ is not beside the checkout)")
+    s = read_scenario(path)
+    p = plan(s, "paper-cp", time_limit=60)
+    assert_valid(p)
