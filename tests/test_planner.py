@@ -58,6 +58,13 @@ def test_generated_road_scenarios(kind):
     assert_valid(plan(s, "paper-greedy", **FAST))
 
 
+@pytest.mark.parametrize("scale", ["medium", "large"])
+def test_generated_table_2_scales(scale):
+    """Generated medium and large scenarios (60, 100 points) verify."""
+    s = free_scenario(scale, seed=0)
+    assert_valid(plan(s, "paper-greedy", **FAST))
+
+
 def test_paper_cp_keeps_the_best_stop_set(tiny_free):
     """paper-cp's mission is the shortest among the sets it evaluated."""
     p = plan(tiny_free, "paper-cp", **FAST)
@@ -124,6 +131,7 @@ def test_same_input_same_plan(tiny_free):
     b = plan(tiny_free, "paper-cp").to_dict()
     for d in (a, b):
         d["info"].pop("compute_time")
+        d["metrics"].pop("compute_time")
         d["info"].pop("cover")
         d["info"].pop("tour")
         for sp in d["info"]["subproblems"]:

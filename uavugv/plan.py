@@ -224,7 +224,11 @@ class Plan:
             "ugv": self.ugv.to_dict(),
             "uav_legs": [leg.to_dict() for leg in self.uav_legs],
             "ugv_legs": [leg.to_dict() for leg in self.ugv_legs],
-            "metrics": self.metrics.to_dict(),
+            "metrics": {
+                **self.metrics.to_dict(),
+                "stops": len(self.stops),
+                "compute_time": self.info.get("compute_time"),
+            },
             "info": self.info,
         }
 
