@@ -124,6 +124,29 @@ def _try_baseline(scenario, uav, ugv, options) -> Plan | None:
         return None
 
 
+def _write_views(result: Plan, html: str | None, png: str | None) -> None:
+    """The 3D page and the 2D mission figure, where asked for."""
+    if png:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        from .plotting import plot_mission
+
+        Path(png).parent.mkdir(parents=True, exist_ok=True)
+        fig, ax = plt.subplots(figsize=(8, 8))
+        plot_mission(result, ax=ax)
+        fig.savefig(png, dpi=120, bbox_inches="tight")
+        plt.close(fig)
+        print(f"2D mission figure written to {png}")
+    if html:
+        from .scene3d import export_html
+
+        export_html(result, html)
+        print(f"3D view written to {html}")
+
+
 def cmd_plan(args) -> int:
     uav, ugv = _vehicles(args)
     scenario = _scenario(args, uav)
@@ -143,6 +166,7 @@ def cmd_plan(args) -> int:
     if args.out:
         result.save(args.out)
         print(f"plan written to {args.out}")
+    _write_views(result, args.html, args.plot)
     if not report.ok:
         print(f"the plan FAILS verification: {report}", file=sys.stderr)
         return 1
@@ -190,6 +214,9 @@ def cmd_demo(args) -> int:
         report = verify(read_json(path))
         print(f"{path}: {report}")
         bad += not report.ok
+    _write_views(
+        plans[-1], str(out / "mission.html"), str(out / "mission.png")
+    )
     return 1 if bad else 0
 
 
@@ -238,6 +265,14 @@ def build_parser() -> argparse.ArgumentParser:
         help="forbid the UAV to ride on the UGV",
     )
     p.add_argument("--out", metavar="PLAN.json", help="write the plan")
+    p.add_argument(
+        "--html",
+        metavar="SCENE.html",
+        help="write a standalone 3D view of the plan",
+    )
+    p.add_argument(
+        "--plot", metavar="FIG.png", help="write the 2D mission figure"
+    )
     _vehicle_args(p)
     p.set_defaults(run=cmd_plan)
 
@@ -285,6 +320,10 @@ def main(argv=None) -> int:
         return args.run(args)
     except InputError as exc:
         print(f"uavugv: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"uavugv: error: {where}{exc.strerror or exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("uavugv: interrupted", file=sys.stderr)

@@ -1,0 +1,35 @@
+"""The sliders re-plan on release, cache plans and refresh the views."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+from conftest import assert_valid
+
+from uavugv.widgets import PlannerWidget
+
+
+def test_sliders_replan_and_cache():
+    """A new capacity re-plans; going back is served from the cache."""
+    widget = PlannerWidget(n_points=10, seed=2)
+    assert not widget.capacity.continuous_update
+    assert not widget.scale.continuous_update
+    first = widget.plan
+    assert_valid(first)
+    widget.capacity.value = 400.0
+    assert widget.plan is not first
+    assert widget.plan.uav.capacity == 400_000
+    assert_valid(widget.plan)
+    widget.capacity.value = 287.7
+    assert widget.plan is first  # cached
+    assert len(widget.cache) == 2
+    assert "mission" in widget.metrics.value
+
+
+def test_scale_factor_grows_the_map():
+    """A larger scale factor gives a larger map."""
+    widget = PlannerWidget(n_points=10, seed=2)
+    small = widget.plan.scenario.extent
+    widget.scale.value = 4.0
+    assert widget.plan.scenario.extent > small
+    assert_valid(widget.plan)

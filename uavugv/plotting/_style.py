@@ -1,0 +1,71 @@
+"""Shared colours and helpers of the 2D figures (kilometres on the axes)."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+UAV = "tab:blue"
+UGV = "tab:orange"
+BOTH = "tab:purple"
+POINT = "0.35"
+DEPOT = "black"
+STOP = "tab:red"
+ROAD = "0.75"
+MODE_COLOURS = {
+    "fly": UAV,
+    "ride": "tab:cyan",
+    "recharge": "tab:green",
+    "wait": "0.8",
+    "drive": UGV,
+}
+KM = 1000.0
+
+
+def axes(ax):
+    """The axes to draw on: ``ax``, or new ones."""
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6, 6))
+    return ax
+
+
+def km(xy) -> np.ndarray:
+    return np.asarray(xy, dtype=float).reshape(-1, 2) / KM
+
+
+def finish_map(ax, title: str | None = None) -> None:
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (km)")
+    ax.set_ylabel("y (km)")
+    if title:
+        ax.set_title(title)
+
+
+def draw_ground(ax, scenario, *, points: bool = True) -> None:
+    """Roads, points and the depot, under everything else."""
+    if scenario.road is not None:
+        nodes = km(scenario.road.nodes)
+        for i, j in scenario.road.edges.tolist():
+            ax.plot(
+                *nodes[[i, j]].T,
+                color=ROAD,
+                lw=3,
+                zorder=1,
+                solid_capstyle="round",
+            )
+    if points and scenario.n_points:
+        ax.scatter(
+            *km(scenario.points).T,
+            s=14,
+            color=POINT,
+            zorder=3,
+            label="assignment points",
+        )
+    ax.scatter(
+        *km(scenario.depot).T,
+        marker="s",
+        s=70,
+        color=DEPOT,
+        zorder=5,
+        label="depot",
+    )
