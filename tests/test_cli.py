@@ -128,3 +128,24 @@ def test_demo_writes_verified_plans(tmp_path):
         assert (tmp_path / f"plan-{method}.json").exists()
         assert method in r.stdout
     assert r.stdout.count(": valid") == 3
+    assert (tmp_path / "mission.png").stat().st_size > 10_000
+    assert "__VISER_EMBED_DATA__" in (tmp_path / "mission.html").read_text()
+
+
+def test_plan_writes_views(tmp_path):
+    """--html and --plot write the 3D page and the 2D figure."""
+    html, png = tmp_path / "v" / "s.html", tmp_path / "v" / "m.png"
+    code = main(
+        [
+            "plan",
+            "small",
+            "--method",
+            "paper-greedy",
+            "--html",
+            str(html),
+            "--plot",
+            str(png),
+        ]
+    )
+    assert code == 0
+    assert html.exists() and png.exists()
