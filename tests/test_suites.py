@@ -1,0 +1,30 @@
+"""The committed benchmark suites are what the seeded generator writes."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from uavugv.io import scenario_to_dict
+from uavugv.suites import SCALES, make_scenario, scenario_name
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "scenarios"
+
+
+@pytest.mark.parametrize("suite", ["free", "road"])
+@pytest.mark.parametrize("scale", SCALES)
+def test_committed_files_match_the_generator(suite, scale):
+    """Each of the 10 files per scale equals a fresh generation."""
+    for index in range(1, 11):
+        path = DATA / suite / f"{scenario_name(scale, index)}.json"
+        fresh = json.loads(json.dumps(scenario_to_dict(
+            make_scenario(suite, scale, index))))
+        assert json.loads(path.read_text()) == fresh, path
+
+
+def test_road_suite_mixes_types():
+    """Odd road scenarios are type A (points on the road), even type B."""
+    a = make_scenario("road", "small", 1)
+    b = make_scenario("road", "small", 2)
+    assert (a.point_nodes >= 0).all()
+    assert (b.point_nodes < 0).any()

@@ -1,0 +1,149 @@
+"""Tables of benchmark results in the paper's layout (Markdown).
+
+Rows are dicts as written to ``results.csv``. Improvements are over
+``ugv-only`` on the same scenario: 100 * (1 - coop / ugv-only), positive
+when the cooperative mission is shorter (or uses less energy).
+"""
+
+from __future__ import annotations
+
+import statistics
+from collections import defaultdict
+
+PAPER_CP = {  # the paper's mean improvements of the CP method (Tables 3, 4)
+    "small": (26.9, 49.5),
+    "medium": (26.2, 46.5),
+    "large": (-6.4, 19.9),
+}
+
+
+def _key(row):
+    return (row["suite"], row["scale"], row["scenario"], row["recharge"])
+
+
+def improvements(rows, metric: str) -> dict:
+    """{(suite, scale, scenario, recharge, method): improvement %}."""
+    base = {
+        _key(r): float(r[metric])
+        for r in rows
+        if r["method"] == "ugv-only" and r["feasible"]
+    }
+    out = {}
+    for r in rows:
+        k = _key(r)
+        if r["method"] != "ugv-only" and r["feasible"] and k in base:
+            out[(*k, r["method"])] = 100 * (1 - float(r[metric]) / base[k])
+    return out
+
+
+def _methods(rows):
+    seen = []
+    for r in rows:
+        if r["method"] not in seen:
+            seen.append(r["method"])
+    order = ["ugv-only", "paper-greedy", "paper-cp"]
+    return sorted(seen, key=lambda m: (order.index(m) if m in order else 9, m))
+
+
+def _fmt(x, digits=1):
+    return "n/a" if x is None else f"{x:.{digits}f}"
+
+
+def paper_tables(rows) -> str:
+    """Route time and energy tables per suite and scale (paper Tables 3-4)."""
+    methods = _methods(rows)
+    coop = [m for m in methods if m != "ugv-only"]
+    value = {(*_key(r), r["method"]): r for r in rows}
+    parts = []
+    groups = sorted({(r["suite"], r["recharge"]) for r in rows})
+    for metric, label, col, digits in (
+        ("mission_time_min", "Route time (min)", "time", 0),
+        ("energy_mj", "Total energy (MJ)", "energy", 2),
+    ):
+        imp = improvements(rows, metric)
+        for suite, recharge in groups:
+            parts.append(f"### {label}: suite `{suite}`, recharge "
+                         f"`{recharge}`\n")
+            head = (["scale", "scenario", *methods]
+                    + [f"{m} improvement %" for m in coop])
+            parts.append("| " + " | ".join(head) + " |")
+            parts.append("|" + "---|" * len(head))
+            for scale in ("small", "medium", "large"):
+                names = sorted({r["scenario"] for r in rows
+                                if r["suite"] == suite and r["scale"] == scale
+                                and r["recharge"] == recharge})
+                for name in names:
+                    cells = [scale, name]
+                    for m in methods:
+                        r = value.get((suite, scale, name, recharge, m))
+                        ok = r is not None and r["feasible"]
+                        cells.append(_fmt(float(r[metric]), digits) if ok
+                                     else "infeasible" if r else "-")
+                    for m in coop:
+                        cells.append(_fmt(imp.get((suite, scale, name,
+                                                   recharge, m))))
+                    parts.append("| " + " | ".join(cells) + " |")
+                if names:
+                    cells = [scale, "**mean**"]
+                    for m in methods:
+                        vals = [float(value[(suite, scale, n, recharge, m)]
+                                      [metric]) for n in names
+                                if value.get((suite, scale, n, recharge, m),
+                                             {}).get("feasible")]
+                        cells.append(_fmt(statistics.mean(vals), digits)
+                                     if vals else "-")
+                    for m in coop:
+                        vals = [imp[(suite, scale, n, recharge, m)]
+                                for n in names
+                                if (suite, scale, n, recharge, m) in imp]
+                        cells.append(_fmt(statistics.mean(vals))
+                                     if vals else "n/a")
+                    parts.append("| " + " | ".join(cells) + " |")
+            parts.append("")
+        del col
+    return "\n".join(parts)
+
+
+def compute_table(rows) -> str:
+    """Compute time per method and scale (paper Fig. 8): mean, max (s)."""
+    methods = _methods(rows)
+    stats = defaultdict(list)
+    for r in rows:
+        stats[(r["suite"], r["scale"], r["method"])].append(
+            float(r["compute_s"]))
+    lines = ["| suite | scale | " + " | ".join(
+        f"{m} mean / max (s)" for m in methods) + " |",
+        "|---|---|" + "---|" * len(methods)]
+    for suite in sorted({r["suite"] for r in rows}):
+        for scale in ("small", "medium", "large"):
+            cells = []
+            for m in methods:
+                v = stats.get((suite, scale, m))
+                cells.append(f"{statistics.mean(v):.1f} / {max(v):.1f}"
+                             if v else "-")
+            if any(c != "-" for c in cells):
+                lines.append(f"| {suite} | {scale} | " + " | ".join(cells)
+                             + " |")
+    return "\n".join(lines)
+
+
+def headline(rows, method: str = "paper-cp", suite: str = "free") -> str:
+    """Mean improvements per scale next to the paper's (CP method)."""
+    t = improvements(rows, "mission_time_min")
+    e = improvements(rows, "energy_mj")
+    lines = [
+        f"| scale | `{method}` time % | paper CP time % | `{method}` energy "
+        "% | paper CP energy % |",
+        "|---|---|---|---|---|",
+    ]
+    for scale in ("small", "medium", "large"):
+        tv = [v for k, v in t.items() if k[0] == suite and k[1] == scale
+              and k[4] == method and k[3] == "rate"]
+        ev = [v for k, v in e.items() if k[0] == suite and k[1] == scale
+              and k[4] == method and k[3] == "rate"]
+        pt, pe = PAPER_CP[scale]
+        lines.append(
+            f"| {scale} | {_fmt(statistics.mean(tv)) if tv else 'n/a'} | "
+            f"{pt} | {_fmt(statistics.mean(ev)) if ev else 'n/a'} | {pe} |"
+        )
+    return "\n".join(lines)
