@@ -14,7 +14,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-from uavugv.widgets import PlannerWidget  # noqa: E402
+from uavugv.widgets import PlannerWidget
 
 
 def timed(widget, kj):
@@ -28,6 +28,8 @@ for label, scale, n in (("small", 1.5, 30), ("medium", 3.0, 60)):
         widget = PlannerWidget(scale_factor=scale, n_points=n, method=method)
         times = [timed(widget, kj) for kj in (250.0, 350.0, 420.0)]
         cached = timed(widget, 250.0)
-        print(f"{label:<7}{method:<14} re-plans: "
-              + ", ".join(f"{t:.2f}" for t in times)
-              + f" s; cached revisit {cached * 1000:.2f} ms")
+        print(
+            f"{label:<7}{method:<14} re-plans: "
+            + ", ".join(f"{t:.2f}" for t in times)
+            + f" s; cached revisit {cached * 1000:.2f} ms"
+        )

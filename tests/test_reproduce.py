@@ -8,9 +8,14 @@ import uavugv.reproduce as rep
 from uavugv.cli import main
 from uavugv.reproduce import COLUMNS, read_results, reproduce
 
-SMALL = {"suites": ("free", "road"), "scales": ("small",), "count": 2,
-         "methods": ("ugv-only", "paper-greedy"), "time_limit": 30,
-         "progress": False}
+SMALL = {
+    "suites": ("free", "road"),
+    "scales": ("small",),
+    "count": 2,
+    "methods": ("ugv-only", "paper-greedy"),
+    "time_limit": 30,
+    "progress": False,
+}
 
 
 @pytest.fixture(scope="module")
@@ -34,8 +39,12 @@ def test_rows_and_files(first_run):
     text = (out / "results.md").read_text()
     assert "Route time (min)" in text and "Computational time" in text
     figures = {p.name for p in (out / "figures").iterdir()}
-    assert {"compute-time.png", "cooperative-vs-ugv.png",
-            "free-mission.png", "road-energy.png"} <= figures
+    assert {
+        "compute-time.png",
+        "cooperative-vs-ugv.png",
+        "free-mission.png",
+        "road-energy.png",
+    } <= figures
 
 
 def test_type_b_road_refuses_ugv_only(first_run):
@@ -56,7 +65,8 @@ def test_rerun_skips_written_plans(first_run, monkeypatch):
     monkeypatch.setattr(rep, "run_task", boom)
     again = reproduce(out=out, scenarios=out / "scenarios", jobs=1, **SMALL)
     assert [r["mission_time_min"] for r in again] == [
-        r["mission_time_min"] for r in rows]
+        r["mission_time_min"] for r in rows
+    ]
     parsed = read_results(out / "results.csv")
     assert [r["feasible"] for r in parsed] == [r["feasible"] for r in rows]
 
@@ -65,22 +75,46 @@ def test_dask_cluster_executor(tmp_path):
     """The same work runs on a Dask LocalCluster given by its address."""
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(
-        n_workers=1, threads_per_worker=1, processes=True,
-        host="127.0.0.1", dashboard_address=None,
+        n_workers=1,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
     ) as cluster:
         assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
-        rows = reproduce(out=tmp_path, scenarios=tmp_path / "s",
-                         executor=cluster.scheduler_address,
-                         **{**SMALL, "suites": ("free",), "count": 1})
+        rows = reproduce(
+            out=tmp_path,
+            scenarios=tmp_path / "s",
+            executor=cluster.scheduler_address,
+            **{**SMALL, "suites": ("free",), "count": 1},
+        )
     assert len(rows) == 2 and all(r["valid"] for r in rows)
 
 
 def test_cli_reproduce(tmp_path, capsys):
     """The command line runs a small reproduce in local processes."""
-    code = main(["reproduce", "--suites", "free", "--scales", "small",
-                 "--count", "1", "--methods", "ugv-only", "paper-greedy",
-                 "--out", str(tmp_path), "--scenarios",
-                 str(tmp_path / "s"), "--jobs", "2", "--time-limit", "30"])
+    code = main(
+        [
+            "reproduce",
+            "--suites",
+            "free",
+            "--scales",
+            "small",
+            "--count",
+            "1",
+            "--methods",
+            "ugv-only",
+            "paper-greedy",
+            "--out",
+            str(tmp_path),
+            "--scenarios",
+            str(tmp_path / "s"),
+            "--jobs",
+            "2",
+            "--time-limit",
+            "30",
+        ]
+    )
     assert code == 0
     assert "2 plans: 2 planned" in capsys.readouterr().out
 

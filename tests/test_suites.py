@@ -17,8 +17,9 @@ def test_committed_files_match_the_generator(suite, scale):
     """Each of the 10 files per scale equals a fresh generation."""
     for index in range(1, 11):
         path = DATA / suite / f"{scenario_name(scale, index)}.json"
-        fresh = json.loads(json.dumps(scenario_to_dict(
-            make_scenario(suite, scale, index))))
+        fresh = json.loads(
+            json.dumps(scenario_to_dict(make_scenario(suite, scale, index)))
+        )
         assert json.loads(path.read_text()) == fresh, path
 
 

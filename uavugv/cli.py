@@ -250,10 +250,12 @@ def cmd_reproduce(args) -> int:
     )
     bad = [r for r in rows if r["feasible"] and not r["valid"]]
     refused = sum(not r["feasible"] for r in rows)
-    print(f"{len(rows)} plans: {len(rows) - refused} planned "
-          f"({len(bad)} failing verification), {refused} refused "
-          f"(e.g. ugv-only off the road); results in {args.out}/"
-          f"{args.name}.csv and {args.name}.md")
+    print(
+        f"{len(rows)} plans: {len(rows) - refused} planned "
+        f"({len(bad)} failing verification), {refused} refused "
+        f"(e.g. ugv-only off the road); results in {args.out}/"
+        f"{args.name}.csv and {args.name}.md"
+    )
     return 1 if bad else 0
 
 
@@ -347,34 +349,69 @@ def build_parser() -> argparse.ArgumentParser:
         "--time-limit", type=_positive(float), default=120.0, metavar="S"
     )
     d.set_defaults(run=cmd_demo)
-    r = sub.add_parser("reproduce", help="plan the benchmark suites with "
-                       "every method; write results.csv, tables, figures")
-    r.add_argument("--suites", nargs="+", choices=("free", "road", "peer"),
-                   help="default: free road, and peer where ../shared is")
-    r.add_argument("--scales", nargs="+",
-                   choices=("small", "medium", "large"))
-    r.add_argument("--count", type=int, default=10,
-                   help="scenarios per scale, 1-10 (default 10)")
+    r = sub.add_parser(
+        "reproduce",
+        help="plan the benchmark suites with "
+        "every method; write results.csv, tables, figures",
+    )
+    r.add_argument(
+        "--suites",
+        nargs="+",
+        choices=("free", "road", "peer"),
+        help="default: free road, and peer where ../shared is",
+    )
+    r.add_argument("--scales", nargs="+", choices=("small", "medium", "large"))
+    r.add_argument(
+        "--count",
+        type=int,
+        default=10,
+        help="scenarios per scale, 1-10 (default 10)",
+    )
     r.add_argument("--methods", nargs="+", choices=METHODS)
-    r.add_argument("--recharge", nargs="+", choices=("rate", "constant"),
-                   default=["rate"], help="recharge models (the peer "
-                   "suite always gets both)")
-    r.add_argument("--jobs", type=_positive(int), default=2,
-                   help="local worker processes (default 2)")
-    r.add_argument("--executor", metavar="ADDRESS",
-                   help="a Dask scheduler, tcp://HOST:PORT, instead of "
-                   "local processes")
+    r.add_argument(
+        "--recharge",
+        nargs="+",
+        choices=("rate", "constant"),
+        default=["rate"],
+        help="recharge models (the peer suite always gets both)",
+    )
+    r.add_argument(
+        "--jobs",
+        type=_positive(int),
+        default=2,
+        help="local worker processes (default 2)",
+    )
+    r.add_argument(
+        "--executor",
+        metavar="ADDRESS",
+        help="a Dask scheduler, tcp://HOST:PORT, instead of local processes",
+    )
     r.add_argument("--out", default="data/results", metavar="DIR")
-    r.add_argument("--scenarios", default="data/scenarios", metavar="DIR",
-                   help="folder of the generated suites")
-    r.add_argument("--name", default="results",
-                   help="base name of the CSV and Markdown files")
-    r.add_argument("--time-limit", type=_positive(float), default=120.0,
-                   metavar="S", help="budget per plan, s (default 120)")
+    r.add_argument(
+        "--scenarios",
+        default="data/scenarios",
+        metavar="DIR",
+        help="folder of the generated suites",
+    )
+    r.add_argument(
+        "--name",
+        default="results",
+        help="base name of the CSV and Markdown files",
+    )
+    r.add_argument(
+        "--time-limit",
+        type=_positive(float),
+        default=120.0,
+        metavar="S",
+        help="budget per plan, s (default 120)",
+    )
     r.set_defaults(run=cmd_reproduce)
 
-    w = sub.add_parser("suites", help="write the generated benchmark "
-                       "suites (free and road, 3 scales x 10)")
+    w = sub.add_parser(
+        "suites",
+        help="write the generated benchmark "
+        "suites (free and road, 3 scales x 10)",
+    )
     w.add_argument("--out", default="data/scenarios", metavar="DIR")
     w.add_argument("--count", type=int, default=10)
     w.set_defaults(run=cmd_suites)

@@ -23,6 +23,7 @@ Both directions of the tour are split and the shorter mission kept.
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 
 import numpy as np
 
@@ -49,8 +50,11 @@ def split_tour(ground: Ground, order, uav: UAV, ugv: UGV):
     s = ground.scenario
     order = list(order)
     n = len(order)
-    xy = np.vstack([s.depot, s.points[order], s.depot]) if n else np.array(
-        [s.depot, s.depot])
+    xy = (
+        np.vstack([s.depot, s.points[order], s.depot])
+        if n
+        else np.array([s.depot, s.depot])
+    )
     sites = [0, *(int(ground.point_sites[p]) for p in order), 0]
     hop = np.hypot(*np.diff(xy, axis=0).T)  # flown distance k -> k+1
     rendezvous = [k for k in range(n + 2) if sites[k] >= 0]
@@ -86,18 +90,23 @@ def split_tour(ground: Ground, order, uav: UAV, ugv: UGV):
     return best[n + 1][0], legs[::-1]
 
 
-def build_leapfrog(ground: Ground, order, legs, uav: UAV, ugv: UGV,
-                   method: str = "leapfrog") -> Plan:
+def build_leapfrog(
+    ground: Ground, order, legs, uav: UAV, ugv: UGV, method: str = "leapfrog"
+) -> Plan:
     """The timeline of a split tour, with lazy (partial) recharges."""
     s = ground.scenario
     order = list(order)
-    seq_xy = [tuple(s.depot), *(tuple(map(float, s.points[p]))
-                                for p in order), tuple(s.depot)]
+    seq_xy = [
+        tuple(s.depot),
+        *(tuple(map(float, s.points[p])) for p in order),
+        tuple(s.depot),
+    ]
     sites = [0, *(int(ground.point_sites[p]) for p in order), 0]
     ids = [None, *order, None]
     b = MissionBuilder(s.depot, uav, ugv)
-    at_depot = [i for i in range(s.n_points)
-                if math.dist(s.points[i], s.depot) <= 1.0]
+    at_depot = [
+        i for i in range(s.n_points) if math.dist(s.points[i], s.depot) <= 1.0
+    ]
     if at_depot:
         b._ugv_visit_here(at_depot)
     flights = 0
@@ -113,14 +122,17 @@ def build_leapfrog(ground: Ground, order, legs, uav: UAV, ugv: UGV,
                 b.uav_ride(t0, t1)
             continue
         route = [seq_xy[k] for k in (i, *chunk, j)]
-        need = uav.power * sum(
-            math.dist(a, c) for a, c in zip(route, route[1:])
-        ) / uav.speed
+        need = (
+            uav.power
+            * sum(math.dist(a, c) for a, c in pairwise(route))
+            / uav.speed
+        )
         short = need - (b.fuel - uav.reserve)
         if short > 0:
             # Charge only what this flight needs (the UGV stands by).
-            b.uav_recharge(min(short * (1 + 1e-12) + 1e-9,
-                               uav.capacity - b.fuel))
+            b.uav_recharge(
+                min(short * (1 + 1e-12) + 1e-9, uav.capacity - b.fuel)
+            )
             b.ugv_wait_until(b.uav_time)
         b.uav_wait_until(b.ugv_time)
         b.ugv_wait_until(b.uav_time)
@@ -134,10 +146,18 @@ def build_leapfrog(ground: Ground, order, legs, uav: UAV, ugv: UGV,
         b.ugv_stop()  # the UGV stops to take the UAV on board
     uav_legs, ugv_legs = b.legs()
     return Plan(
-        s, uav, ugv, uav_legs, ugv_legs, method,
+        s,
+        uav,
+        ugv,
+        uav_legs,
+        ugv_legs,
+        method,
         info={
-            "stops": [list(map(float, ground.sites[sites[j]]))
-                      for i, j in legs if j - i > 1 and j != len(sites) - 1],
+            "stops": [
+                list(map(float, ground.sites[sites[j]]))
+                for i, j in legs
+                if j - i > 1 and j != len(sites) - 1
+            ],
             "tour": [int(p) for p in order],
             "legs": [[int(i), int(j)] for i, j in legs],
             "flights_planned": flights,
@@ -145,16 +165,21 @@ def build_leapfrog(ground: Ground, order, legs, uav: UAV, ugv: UGV,
     )
 
 
-def leapfrog(ground: Ground, uav: UAV, ugv: UGV, *, time_limit: float,
-             solution_limit: int = 300) -> Plan | None:
+def leapfrog(
+    ground: Ground,
+    uav: UAV,
+    ugv: UGV,
+    *,
+    time_limit: float,
+    solution_limit: int = 300,
+) -> Plan | None:
     """The leapfrog mission (module docstring), or ``None`` if infeasible."""
     s = ground.scenario
     if s.n_points == 0:
         return None
     xy = np.vstack([s.depot, s.points])
     d = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
-    tour = solve_tour(d, time_limit=time_limit,
-                      solution_limit=solution_limit)
+    tour = solve_tour(d, time_limit=time_limit, solution_limit=solution_limit)
     base = [k - 1 for k in tour.order[1:]]
     best = None
     for order in (base, base[::-1]):

@@ -62,42 +62,67 @@ def paper_tables(rows) -> str:
     ):
         imp = improvements(rows, metric)
         for suite, recharge in groups:
-            parts.append(f"### {label}: suite `{suite}`, recharge "
-                         f"`{recharge}`\n")
-            head = (["scale", "scenario", *methods]
-                    + [f"{m} improvement %" for m in coop])
+            parts.append(
+                f"### {label}: suite `{suite}`, recharge `{recharge}`\n"
+            )
+            head = ["scale", "scenario", *methods] + [
+                f"{m} improvement %" for m in coop
+            ]
             parts.append("| " + " | ".join(head) + " |")
             parts.append("|" + "---|" * len(head))
             for scale in ("small", "medium", "large"):
-                names = sorted({r["scenario"] for r in rows
-                                if r["suite"] == suite and r["scale"] == scale
-                                and r["recharge"] == recharge})
+                names = sorted(
+                    {
+                        r["scenario"]
+                        for r in rows
+                        if r["suite"] == suite
+                        and r["scale"] == scale
+                        and r["recharge"] == recharge
+                    }
+                )
                 for name in names:
                     cells = [scale, name]
                     for m in methods:
                         r = value.get((suite, scale, name, recharge, m))
                         ok = r is not None and r["feasible"]
-                        cells.append(_fmt(float(r[metric]), digits) if ok
-                                     else "infeasible" if r else "-")
+                        cells.append(
+                            _fmt(float(r[metric]), digits)
+                            if ok
+                            else "infeasible"
+                            if r
+                            else "-"
+                        )
                     for m in coop:
-                        cells.append(_fmt(imp.get((suite, scale, name,
-                                                   recharge, m))))
+                        cells.append(
+                            _fmt(imp.get((suite, scale, name, recharge, m)))
+                        )
                     parts.append("| " + " | ".join(cells) + " |")
                 if names:
                     cells = [scale, "**mean**"]
                     for m in methods:
-                        vals = [float(value[(suite, scale, n, recharge, m)]
-                                      [metric]) for n in names
-                                if value.get((suite, scale, n, recharge, m),
-                                             {}).get("feasible")]
-                        cells.append(_fmt(statistics.mean(vals), digits)
-                                     if vals else "-")
+                        vals = [
+                            float(
+                                value[(suite, scale, n, recharge, m)][metric]
+                            )
+                            for n in names
+                            if value.get(
+                                (suite, scale, n, recharge, m), {}
+                            ).get("feasible")
+                        ]
+                        cells.append(
+                            _fmt(statistics.mean(vals), digits)
+                            if vals
+                            else "-"
+                        )
                     for m in coop:
-                        vals = [imp[(suite, scale, n, recharge, m)]
-                                for n in names
-                                if (suite, scale, n, recharge, m) in imp]
-                        cells.append(_fmt(statistics.mean(vals))
-                                     if vals else "n/a")
+                        vals = [
+                            imp[(suite, scale, n, recharge, m)]
+                            for n in names
+                            if (suite, scale, n, recharge, m) in imp
+                        ]
+                        cells.append(
+                            _fmt(statistics.mean(vals)) if vals else "n/a"
+                        )
                     parts.append("| " + " | ".join(cells) + " |")
             parts.append("")
         del col
@@ -110,20 +135,26 @@ def compute_table(rows) -> str:
     stats = defaultdict(list)
     for r in rows:
         stats[(r["suite"], r["scale"], r["method"])].append(
-            float(r["compute_s"]))
-    lines = ["| suite | scale | " + " | ".join(
-        f"{m} mean / max (s)" for m in methods) + " |",
-        "|---|---|" + "---|" * len(methods)]
+            float(r["compute_s"])
+        )
+    lines = [
+        "| suite | scale | "
+        + " | ".join(f"{m} mean / max (s)" for m in methods)
+        + " |",
+        "|---|---|" + "---|" * len(methods),
+    ]
     for suite in sorted({r["suite"] for r in rows}):
         for scale in ("small", "medium", "large"):
             cells = []
             for m in methods:
                 v = stats.get((suite, scale, m))
-                cells.append(f"{statistics.mean(v):.1f} / {max(v):.1f}"
-                             if v else "-")
+                cells.append(
+                    f"{statistics.mean(v):.1f} / {max(v):.1f}" if v else "-"
+                )
             if any(c != "-" for c in cells):
-                lines.append(f"| {suite} | {scale} | " + " | ".join(cells)
-                             + " |")
+                lines.append(
+                    f"| {suite} | {scale} | " + " | ".join(cells) + " |"
+                )
     return "\n".join(lines)
 
 
@@ -137,10 +168,22 @@ def headline(rows, method: str = "paper-cp", suite: str = "free") -> str:
         "|---|---|---|---|---|",
     ]
     for scale in ("small", "medium", "large"):
-        tv = [v for k, v in t.items() if k[0] == suite and k[1] == scale
-              and k[4] == method and k[3] == "rate"]
-        ev = [v for k, v in e.items() if k[0] == suite and k[1] == scale
-              and k[4] == method and k[3] == "rate"]
+        tv = [
+            v
+            for k, v in t.items()
+            if k[0] == suite
+            and k[1] == scale
+            and k[4] == method
+            and k[3] == "rate"
+        ]
+        ev = [
+            v
+            for k, v in e.items()
+            if k[0] == suite
+            and k[1] == scale
+            and k[4] == method
+            and k[3] == "rate"
+        ]
         pt, pe = PAPER_CP[scale]
         lines.append(
             f"| {scale} | {_fmt(statistics.mean(tv)) if tv else 'n/a'} | "

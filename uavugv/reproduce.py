@@ -26,20 +26,44 @@ from .vehicles import UAV, RechargeModel
 from .verify import verify
 
 COLUMNS = (
-    "suite", "scale", "scenario", "method", "recharge", "mission_time_min",
-    "energy_mj", "uav_energy_mj", "ugv_energy_mj", "compute_s", "n_stops",
-    "flights", "feasible", "valid", "reason", "plan",
+    "suite",
+    "scale",
+    "scenario",
+    "method",
+    "recharge",
+    "mission_time_min",
+    "energy_mj",
+    "uav_energy_mj",
+    "ugv_energy_mj",
+    "compute_s",
+    "n_stops",
+    "flights",
+    "feasible",
+    "valid",
+    "reason",
+    "plan",
 )
 
 
 def _row(task: dict, p=None, reason: str = "") -> dict:
-    row = {k: task[k] for k in ("suite", "scale", "scenario", "method",
-                                "recharge")}
+    row = {
+        k: task[k]
+        for k in ("suite", "scale", "scenario", "method", "recharge")
+    }
     if p is None:
-        row.update(mission_time_min="", energy_mj="", uav_energy_mj="",
-                   ugv_energy_mj="", compute_s=task.get("compute_s", 0.0),
-                   n_stops="", flights="", feasible=False, valid=False,
-                   reason=reason, plan="")
+        row.update(
+            mission_time_min="",
+            energy_mj="",
+            uav_energy_mj="",
+            ugv_energy_mj="",
+            compute_s=task.get("compute_s", 0.0),
+            n_stops="",
+            flights="",
+            feasible=False,
+            valid=False,
+            reason=reason,
+            plan="",
+        )
         return row
     m = p.metrics
     row.update(
@@ -64,12 +88,15 @@ def run_task(task: dict) -> dict:
     uav = UAV(recharge=RechargeModel(task["recharge"]))
     start = time.perf_counter()
     try:
-        p = plan(scenario, task["method"], uav=uav,
-                 time_limit=task["time_limit"])
+        p = plan(
+            scenario, task["method"], uav=uav, time_limit=task["time_limit"]
+        )
     except InfeasibleError as exc:
         task = {**task, "compute_s": round(time.perf_counter() - start, 3)}
-        write_json(task["refused_path"], {"reason": str(exc),
-                                          "compute_s": task["compute_s"]})
+        write_json(
+            task["refused_path"],
+            {"reason": str(exc), "compute_s": task["compute_s"]},
+        )
         return _row(task, reason=str(exc))
     p.save(task["plan_path"])
     return _row(task, p)
@@ -81,8 +108,10 @@ def _done_row(task: dict) -> dict | None:
         return _row(task, load_plan(task["plan_path"]))
     if Path(task["refused_path"]).exists():
         refused = read_json(task["refused_path"])
-        return _row({**task, "compute_s": refused.get("compute_s", 0.0)},
-                    reason=refused.get("reason", ""))
+        return _row(
+            {**task, "compute_s": refused.get("compute_s", 0.0)},
+            reason=refused.get("reason", ""),
+        )
     return None
 
 
@@ -98,18 +127,23 @@ class Progress:
 
     @staticmethod
     def _clock(seconds: float) -> str:
-        m, s = divmod(int(round(seconds)), 60)
+        m, s = divmod(round(seconds), 60)
         return f"{m}:{s:02d}"
 
     def line(self) -> str:
         frac = self.done / self.total if self.total else 1.0
         bar = "#" * int(frac * self.width)
         elapsed = time.perf_counter() - self.start
-        left = (elapsed / self.done * (self.total - self.done)
-                if self.done else float("nan"))
+        left = (
+            elapsed / self.done * (self.total - self.done)
+            if self.done
+            else float("nan")
+        )
         eta = self._clock(left) if self.done else "?"
-        return (f"[{bar:<{self.width}}] {self.done}/{self.total} plans, "
-                f"{self._clock(elapsed)} elapsed, ~{eta} left")
+        return (
+            f"[{bar:<{self.width}}] {self.done}/{self.total} plans, "
+            f"{self._clock(elapsed)} elapsed, ~{eta} left"
+        )
 
     def advance(self, n: int = 1) -> None:
         self.done += n
@@ -154,8 +188,16 @@ def _cost(task: dict) -> float:
     return scale * method
 
 
-def build_tasks(suites, scales, count, methods, recharges, out: Path,
-                scenarios: Path, time_limit: float) -> list[dict]:
+def build_tasks(
+    suites,
+    scales,
+    count,
+    methods,
+    recharges,
+    out: Path,
+    scenarios: Path,
+    time_limit: float,
+) -> list[dict]:
     tasks = []
     for suite in suites:
         models = ("rate", "constant") if suite == "peer" else recharges
@@ -164,18 +206,28 @@ def build_tasks(suites, scales, count, methods, recharges, out: Path,
                 name = path.stem
                 for recharge in models:
                     for method in methods:
-                        rel = (Path("plans") / suite / recharge
-                               / f"{name}-{method}.json")
-                        tasks.append({
-                            "suite": suite, "scale": scale, "scenario": name,
-                            "method": method, "recharge": recharge,
-                            "scenario_path": str(path),
-                            "plan_path": str(out / rel),
-                            "refused_path": str(out / rel.with_suffix(
-                                ".refused.json")),
-                            "plan_rel": str(rel),
-                            "time_limit": time_limit,
-                        })
+                        rel = (
+                            Path("plans")
+                            / suite
+                            / recharge
+                            / f"{name}-{method}.json"
+                        )
+                        tasks.append(
+                            {
+                                "suite": suite,
+                                "scale": scale,
+                                "scenario": name,
+                                "method": method,
+                                "recharge": recharge,
+                                "scenario_path": str(path),
+                                "plan_path": str(out / rel),
+                                "refused_path": str(
+                                    out / rel.with_suffix(".refused.json")
+                                ),
+                                "plan_rel": str(rel),
+                                "time_limit": time_limit,
+                            }
+                        )
     return tasks
 
 
@@ -221,20 +273,31 @@ def reproduce(
     list of dict
         One row per task, with the columns of :data:`COLUMNS`.
     """
-    for label, values, allowed in (("suite", suites, SUITES),
-                                   ("scale", scales, SCALES),
-                                   ("method", methods, METHODS)):
+    for label, values, allowed in (
+        ("suite", suites, SUITES),
+        ("scale", scales, SCALES),
+        ("method", methods, METHODS),
+    ):
         for v in values:
             if v not in allowed:
-                raise InputError(f"unknown {label} {v!r}: use "
-                                 f"{', '.join(allowed)}")
+                raise InputError(
+                    f"unknown {label} {v!r}: use {', '.join(allowed)}"
+                )
     if not 1 <= count <= 10:
         raise InputError(f"count must be 1 to 10, got {count}")
     if jobs < 1:
         raise InputError(f"jobs must be at least 1, got {jobs}")
     out = Path(out)
-    tasks = build_tasks(suites, scales, count, methods, recharges, out,
-                        Path(scenarios), time_limit)
+    tasks = build_tasks(
+        suites,
+        scales,
+        count,
+        methods,
+        recharges,
+        out,
+        Path(scenarios),
+        time_limit,
+    )
     rows: dict[int, dict] = {}
     todo = []
     for k, task in enumerate(tasks):
@@ -270,8 +333,9 @@ def reproduce(
     return result
 
 
-def write_reports(rows, out, *, name: str = "results",
-                  figures: bool = True) -> None:
+def write_reports(
+    rows, out, *, name: str = "results", figures: bool = True
+) -> None:
     """``{name}.csv``, ``{name}.md`` and ``figures/`` under ``out``."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -313,8 +377,11 @@ def read_results(path) -> list[dict]:
 
 def default_suites() -> tuple[str, ...]:
     """free and road, and peer where the authors' scenarios are found."""
-    return ("free", "road", "peer") if (peer_folder() / "small.json"
-                                        ).exists() else ("free", "road")
+    return (
+        ("free", "road", "peer")
+        if (peer_folder() / "small.json").exists()
+        else ("free", "road")
+    )
 
 
 def _json(x):  # pragma: no cover - debugging aid

@@ -56,9 +56,11 @@ def write_suites(folder, count: int = COUNT) -> list[Path]:
     for suite in ("free", "road"):
         for scale in SCALES:
             for index in range(1, count + 1):
-                path = Path(folder) / suite / f"{scenario_name(scale, index)}.json"
-                out.append(write_scenario(make_scenario(suite, scale, index),
-                                          path))
+                name = f"{scenario_name(scale, index)}.json"
+                path = Path(folder) / suite / name
+                out.append(
+                    write_scenario(make_scenario(suite, scale, index), path)
+                )
     return out
 
 

@@ -76,8 +76,11 @@ class MissionBuilder:
     def ugv_stop(self) -> None:
         """Stop for an instant (a zero-length wait leg): a rendezvous
         where the UGV takes the UAV on board without waiting."""
-        if not (self.ugv_legs and self.ugv_legs[-1].mode == "wait"
-                and self.ugv_legs[-1].end == self.ugv_at):
+        if not (
+            self.ugv_legs
+            and self.ugv_legs[-1].mode == "wait"
+            and self.ugv_legs[-1].end == self.ugv_at
+        ):
             t = self.ugv_time
             self.ugv_legs.append(Leg("wait", t, t, (self.ugv_at,)))
 
