@@ -288,8 +288,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--method",
         choices=METHODS,
-        default="paper-cp",
-        help="planning method (default paper-cp)",
+        default="best",
+        help="planning method (default best)",
     )
     p.add_argument(
         "--time-limit",

@@ -17,7 +17,11 @@ the UAV works while the UGV drives:
    by what its next flight needs (partial recharges, never above capacity),
    and not at all before the last flight home.
 
-Both directions of the tour are split and the shorter mission kept.
+Giant tours tried, each in both directions: the shortest flown tour, and
+on a road network the UGV's shortest road tour through the points it can
+visit with the others inserted where they lengthen the flown tour least
+(this keeps off-road points next to road points a flight can reach). The
+shortest mission is kept.
 """
 
 from __future__ import annotations
@@ -165,6 +169,83 @@ def build_leapfrog(
     )
 
 
+def _road_first(
+    ground: Ground,
+    flown: np.ndarray,
+    time_limit: float,
+    solution_limit: int,
+    reach: float,
+    sorties: bool = False,
+) -> list[int]:
+    """The UGV's road tour through its points, the rest inserted cheapest.
+
+    ``flown`` is the (n+1, n+1) flown-distance matrix, depot first;
+    ``reach`` the longest flight, m. With
+    ``sorties``, each off-road point is instead attached to the nearest
+    road point q of the tour as ``q, p, q``: a round trip from q while the
+    UGV stands there, which the split may merge with its neighbours.
+    """
+    s = ground.scenario
+    mine = [p for p in range(s.n_points) if ground.point_sites[p] >= 0]
+    sites = sorted({int(ground.point_sites[p]) for p in mine})
+    order: list[int] = []
+    at: dict[int, list[int]] = {}
+    for p in mine:
+        at.setdefault(int(ground.point_sites[p]), []).append(p)
+    if sites:
+        keys = [0, *(k for k in sites if k != 0)]
+        tour = solve_tour(
+            ground.distances[np.ix_(keys, keys)],
+            time_limit=time_limit,
+            solution_limit=solution_limit,
+        )
+        order += at.get(0, [])  # points at the depot's road node
+        for k in tour.order[1:]:
+            order += at.get(keys[k], [])
+    seq = [-1, *order, -1]  # -1: the depot (row 0 of ``flown``)
+    for p in range(s.n_points):
+        if ground.point_sites[p] >= 0:
+            continue
+        inner = [
+            k
+            for k in range(1, len(seq) - 1)
+            if ground.point_sites[seq[k]] >= 0
+        ]
+        if sorties and inner:
+            k = min(inner, key=lambda k: flown[seq[k] + 1, p + 1])
+            seq[k + 1 : k + 1] = [p, seq[k]]
+            continue
+        node = np.array(seq) + 1
+        gain = (
+            flown[node[:-1], p + 1]
+            + flown[p + 1, node[1:]]
+            - flown[node[:-1], node[1:]]
+        )
+        # Only gaps whose flight between the rendezvous around them stays
+        # within reach after the insertion; else a round trip from the
+        # nearest road point.
+        meet = np.array(
+            [q < 0 or ground.point_sites[q] >= 0 for q in seq], dtype=bool
+        )
+        hops = flown[node[:-1], node[1:]]
+        prefix = np.concatenate([[0.0], np.cumsum(hops)])
+        idx = np.arange(len(seq))
+        before = np.maximum.accumulate(np.where(meet, idx, 0))[:-1]
+        after = np.minimum.accumulate(np.where(meet, idx, len(seq) - 1)[::-1])[
+            ::-1
+        ][1:]
+        chain = prefix[after] - prefix[before] + gain
+        gain = np.where(chain <= reach, gain, np.inf)
+        if np.isfinite(gain).any():
+            seq.insert(int(np.argmin(gain)) + 1, p)
+        elif inner:
+            k = min(inner, key=lambda k: flown[seq[k] + 1, p + 1])
+            seq[k + 1 : k + 1] = [p, seq[k]]
+        else:
+            seq.insert(1, p)
+    return seq[1:-1]
+
+
 def leapfrog(
     ground: Ground,
     uav: UAV,
@@ -180,9 +261,17 @@ def leapfrog(
     xy = np.vstack([s.depot, s.points])
     d = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
     tour = solve_tour(d, time_limit=time_limit, solution_limit=solution_limit)
-    base = [k - 1 for k in tour.order[1:]]
+    tours = [[k - 1 for k in tour.order[1:]]]
+    reach = 0.95 * uav.range
+    if s.road is not None:
+        for sorties in (False, True):
+            tours.append(
+                _road_first(
+                    ground, d, time_limit, solution_limit, reach, sorties
+                )
+            )
     best = None
-    for order in (base, base[::-1]):
+    for order in (t for base in tours for t in (base, base[::-1])):
         split = split_tour(ground, order, uav, ugv)
         if split is None:
             continue

@@ -12,10 +12,17 @@
 ``ugv-only``
     The baseline: the UGV drives a shortest tour through every point, the
     UAV stays at the depot.
+``best`` (the default of ``uavugv plan``)
+    The shortest mission among ``ugv-only``, ``paper-cp`` and the leapfrog
+    planner (:mod:`uavugv.leapfrog`): never worse than any of them.
+
+Every plan carries a lower bound on the mission time
+(:mod:`uavugv.bounds`) and its gap, in ``plan.info``.
 """
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
 from dataclasses import dataclass, replace
@@ -23,8 +30,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .allocation import allocate
+from .bounds import mission_lower_bound
 from .errors import InfeasibleError, InputError
 from .ground import Ground
+from .leapfrog import leapfrog
 from .plan import Plan
 from .scenario import SAME_PLACE, Scenario
 from .setcover import coverage_matrix, cpsat_set_cover, greedy_set_cover
@@ -33,7 +42,7 @@ from .timeline import MissionBuilder
 from .tour import solve_tour
 from .vehicles import UAV, UGV
 
-METHODS = ("ugv-only", "paper-greedy", "paper-cp")
+METHODS = ("ugv-only", "paper-greedy", "paper-cp", "best")
 
 
 @dataclass(frozen=True)
@@ -158,10 +167,67 @@ def plan(
     ground = Ground.of(scenario)
     if method == "ugv-only":
         result = _ugv_only(ground, uav, ugv, options, budget)
+    elif method == "best":
+        result = _best(ground, uav, ugv, options, budget)
     else:
         result = _paper(ground, uav, ugv, options, budget, method)
+    bound = mission_lower_bound(scenario, uav, ugv)
+    result.info["lower_bound"] = bound
+    result.info["gap"] = (
+        1 - bound["bound"] / result.mission_time
+        if result.mission_time > 0
+        else 0.0
+    )
     result.info["compute_time"] = time.perf_counter() - start
     return result
+
+
+def _best(ground, uav, ugv, options, budget) -> Plan:
+    """The shortest of ugv-only, paper-cp and leapfrog (ties: energy)."""
+    candidates = []
+    # Off-road points: the UGV alone cannot serve this scenario.
+    with contextlib.suppress(InfeasibleError):
+        candidates.append(_ugv_only(ground, uav, ugv, options, budget))
+    try:
+        candidates.append(
+            _paper(ground, uav, ugv, options, budget, "paper-cp")
+        )
+    except InfeasibleError:
+        if not candidates:
+            raise
+    frog = leapfrog(
+        ground,
+        uav,
+        ugv,
+        time_limit=budget.cap(options.tour_time_limit),
+        solution_limit=options.tour_solution_limit,
+    )
+    if frog is not None:
+        candidates.append(frog)
+    if not candidates:
+        raise InfeasibleError("no method found a plan for this scenario")
+    chosen = min(
+        candidates,
+        key=lambda p: (p.metrics.mission_time, p.metrics.total_energy),
+    )
+    info = dict(chosen.info)
+    info["chosen"] = chosen.method
+    info["candidates"] = {
+        p.method: {
+            "mission_time": p.metrics.mission_time,
+            "total_energy": p.metrics.total_energy,
+        }
+        for p in candidates
+    }
+    return Plan(
+        chosen.scenario,
+        uav,
+        ugv,
+        chosen.uav_legs,
+        chosen.ugv_legs,
+        "best",
+        info=info,
+    )
 
 
 def _depot_points(scenario: Scenario) -> list[int]:
