@@ -124,10 +124,10 @@ def test_demo_writes_verified_plans(tmp_path):
     """The main job plans the medium scenario three ways, all valid."""
     r = run("demo", "--out", str(tmp_path), "--time-limit", "60")
     assert r.returncode == 0, r.stderr
-    for method in ("ugv-only", "paper-greedy", "paper-cp"):
+    for method in ("ugv-only", "paper-greedy", "paper-cp", "best"):
         assert (tmp_path / f"plan-{method}.json").exists()
         assert method in r.stdout
-    assert r.stdout.count(": valid") == 3
+    assert r.stdout.count(": valid") == 4
     assert (tmp_path / "mission.png").stat().st_size > 10_000
     assert "__VISER_EMBED_DATA__" in (tmp_path / "mission.html").read_text()
 

@@ -54,7 +54,8 @@ def allocate(
     left = np.ones(len(cover), dtype=bool)
     left[list(ugv_visited)] = False
     if len(order) == 1:
-        return (Subproblem(order[0], order[0], tuple(np.flatnonzero(left))),)
+        everything = tuple(int(p) for p in np.flatnonzero(left))
+        return (Subproblem(order[0], order[0], everything),)
     out = []
     for i in range(1, len(order)):
         mine = left & cover[:, order[i]]

@@ -203,7 +203,7 @@ def cmd_demo(args) -> int:
     options = PlannerOptions(time_limit=args.time_limit)
     print(f"demo: {scenario.describe()}")
     plans = []
-    for method in ("ugv-only", "paper-greedy", "paper-cp"):
+    for method in METHODS:
         print(f"  planning with {method} ...", flush=True)
         plans.append(plan(scenario, method, uav=uav, ugv=ugv, options=options))
     print(_table(plans, plans[0]))
@@ -239,7 +239,7 @@ def cmd_reproduce(args) -> int:
         suites=args.suites or default_suites(),
         scales=args.scales or SCALES,
         count=args.count,
-        methods=args.methods or ("ugv-only", "paper-greedy", "paper-cp"),
+        methods=args.methods or METHODS,
         recharges=args.recharge,
         jobs=args.jobs,
         executor=args.executor,

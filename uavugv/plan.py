@@ -5,7 +5,6 @@
 from __future__ import annotations
 
 import json
-import math
 import os
 import tempfile
 from dataclasses import dataclass, field
@@ -229,7 +228,7 @@ class Plan:
                 "stops": len(self.stops),
                 "compute_time": self.info.get("compute_time"),
             },
-            "info": self.info,
+            "info": _plain(self.info),
         }
 
     def save(self, path) -> Path:
@@ -284,6 +283,17 @@ class Plan:
             raise InputError(
                 f"not a valid {FORMAT} plan: {type(exc).__name__} {exc}"
             ) from None
+
+
+def _plain(value):
+    """``value`` with numpy scalars and arrays made plain Python."""
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, (np.generic, np.ndarray)):
+        return value.tolist()
+    return value
 
 
 def _json_default(value):
@@ -357,7 +367,3 @@ def load_plan(path) -> Plan:
             f"{path}: not a {FORMAT} file (format is {data.get('format')!r})"
         )
     return Plan.from_dict(data)
-
-
-def _isfinite(x) -> bool:
-    return isinstance(x, (int, float)) and math.isfinite(x)

@@ -39,7 +39,7 @@ from .scenario import SAME_PLACE, Scenario
 from .setcover import coverage_matrix, cpsat_set_cover, greedy_set_cover
 from .sorties import solve_sorties
 from .timeline import MissionBuilder
-from .tour import solve_tour
+from .tour import clear_tour_cache, solve_tour
 from .vehicles import UAV, UGV
 
 METHODS = ("ugv-only", "paper-greedy", "paper-cp", "best")
@@ -163,6 +163,9 @@ def plan(
         except TypeError as exc:
             raise InputError(f"unknown planner option: {exc}") from None
     start = time.perf_counter()
+    # Tours are shared within one plan (best asks for some twice), not
+    # across plans, so that every plan's compute time is its own.
+    clear_tour_cache()
     budget = _Budget(options.time_limit)
     ground = Ground.of(scenario)
     if method == "ugv-only":

@@ -41,7 +41,7 @@ def _methods(rows):
     for r in rows:
         if r["method"] not in seen:
             seen.append(r["method"])
-    order = ["ugv-only", "paper-greedy", "paper-cp"]
+    order = ["ugv-only", "paper-greedy", "paper-cp", "best"]
     return sorted(seen, key=lambda m: (order.index(m) if m in order else 9, m))
 
 
@@ -188,5 +188,80 @@ def headline(rows, method: str = "paper-cp", suite: str = "free") -> str:
         lines.append(
             f"| {scale} | {_fmt(statistics.mean(tv)) if tv else 'n/a'} | "
             f"{pt} | {_fmt(statistics.mean(ev)) if ev else 'n/a'} | {pe} |"
+        )
+    return "\n".join(lines)
+
+
+def best_table(rows, method: str = "best", versus: str = "paper-cp") -> str:
+    """Per suite and scale: ``method`` against ``versus`` and ugv-only.
+
+    Columns: mean mission time of both, the mean per-scenario reduction
+    (100 * (1 - method / versus)), how many scenarios ``method`` is worse
+    than either, mean energy, the ratio of mean compute times, and the mean
+    gap to the lower bound.
+    """
+    by = {(*_key(r), r["method"]): r for r in rows if r["feasible"]}
+    lines = [
+        f"| suite | scale | recharge | n | {versus} min | {method} min | "
+        f"reduction % | worse than {versus} | worse than ugv-only | "
+        f"{versus} MJ | {method} MJ | compute ratio | {method} gap % |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    groups = sorted(
+        {(r["suite"], r["scale"], r["recharge"]) for r in rows},
+        key=lambda g: (g[0], ("small", "medium", "large").index(g[1]), g[2]),
+    )
+    for suite, scale, recharge in groups:
+        names = sorted(
+            {
+                r["scenario"]
+                for r in rows
+                if r["suite"] == suite
+                and r["scale"] == scale
+                and r["recharge"] == recharge
+            }
+        )
+        pairs = [
+            (
+                by.get((suite, scale, n, recharge, versus)),
+                by.get((suite, scale, n, recharge, method)),
+                by.get((suite, scale, n, recharge, "ugv-only")),
+            )
+            for n in names
+        ]
+        pairs = [p for p in pairs if p[0] and p[1]]
+        if not pairs:
+            continue
+        f = lambda r, k: float(r[k])  # noqa: E731
+        red = [
+            100 * (1 - f(b, "mission_time_min") / f(a, "mission_time_min"))
+            for a, b, _ in pairs
+        ]
+        worse_cp = sum(
+            f(b, "mission_time_min") > f(a, "mission_time_min") + 1e-6
+            for a, b, _ in pairs
+        )
+        worse_u = sum(
+            u is not None
+            and f(b, "mission_time_min") > f(u, "mission_time_min") + 1e-6
+            for _, b, u in pairs
+        )
+        ca = statistics.mean(f(a, "compute_s") for a, _, _ in pairs)
+        cb = statistics.mean(f(b, "compute_s") for _, b, _ in pairs)
+        gaps = [
+            100 * f(b, "gap")
+            for _, b, _ in pairs
+            if b.get("gap") not in ("", None)
+        ]
+        ta = statistics.mean(f(a, "mission_time_min") for a, _, _ in pairs)
+        tb = statistics.mean(f(b, "mission_time_min") for _, b, _ in pairs)
+        lines.append(
+            f"| {suite} | {scale} | {recharge} | {len(pairs)} | "
+            f"{ta:.0f} | {tb:.0f} | "
+            f"{statistics.mean(red):.1f} | {worse_cp} | {worse_u} | "
+            f"{statistics.mean(f(a, 'energy_mj') for a, _, _ in pairs):.1f} | "
+            f"{statistics.mean(f(b, 'energy_mj') for _, b, _ in pairs):.1f} | "
+            f"{cb / ca if ca else float('nan'):.2f} | "
+            f"{statistics.mean(gaps) if gaps else float('nan'):.1f} |"
         )
     return "\n".join(lines)

@@ -17,10 +17,11 @@ import time
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from pathlib import Path
 
+from .bounds import mission_lower_bound
 from .errors import InfeasibleError, InputError
 from .plan import load_plan, read_json, write_json
 from .planner import METHODS, plan
-from .report import compute_table, headline, paper_tables
+from .report import best_table, compute_table, headline, paper_tables
 from .suites import SCALES, SUITES, load, peer_folder, suite_files
 from .vehicles import UAV, RechargeModel
 from .verify import verify
@@ -38,6 +39,8 @@ COLUMNS = (
     "compute_s",
     "n_stops",
     "flights",
+    "lower_bound_min",
+    "gap",
     "feasible",
     "valid",
     "reason",
@@ -59,6 +62,8 @@ def _row(task: dict, p=None, reason: str = "") -> dict:
             compute_s=task.get("compute_s", 0.0),
             n_stops="",
             flights="",
+            lower_bound_min="",
+            gap="",
             feasible=False,
             valid=False,
             reason=reason,
@@ -66,6 +71,12 @@ def _row(task: dict, p=None, reason: str = "") -> dict:
         )
         return row
     m = p.metrics
+    known = p.info.get("lower_bound")
+    bound = (
+        known["bound"]
+        if known
+        else mission_lower_bound(p.scenario, p.uav, p.ugv)["bound"]
+    )
     row.update(
         mission_time_min=round(m.mission_time / 60, 4),
         energy_mj=round(m.total_energy / 1e6, 5),
@@ -74,6 +85,8 @@ def _row(task: dict, p=None, reason: str = "") -> dict:
         compute_s=round(float(p.info.get("compute_time", 0.0)), 3),
         n_stops=len(p.stops),
         flights=m.flights,
+        lower_bound_min=round(bound / 60, 4),
+        gap=round(1 - bound / m.mission_time, 4) if m.mission_time else 0.0,
         feasible=True,
         valid=verify(p).ok,
         reason="",
@@ -184,7 +197,9 @@ def _executor(executor, jobs: int):
 def _cost(task: dict) -> float:
     """A rough relative cost, to start the longest tasks first."""
     scale = {"small": 1, "medium": 4, "large": 9}[task["scale"]]
-    method = {"ugv-only": 1, "paper-greedy": 1}.get(task["method"], 6)
+    method = {"ugv-only": 1, "paper-greedy": 1, "best": 9}.get(
+        task["method"], 6
+    )
     return scale * method
 
 
@@ -236,7 +251,7 @@ def reproduce(
     suites=("free", "road"),
     scales=SCALES,
     count: int = 10,
-    methods=("ugv-only", "paper-greedy", "paper-cp"),
+    methods=METHODS,
     recharges=("rate",),
     jobs: int = 2,
     executor=None,
@@ -351,6 +366,9 @@ def write_reports(
         "the same scenario (positive: shorter, or less energy).\n",
         "## Mean improvements, free suite, next to the paper's (CP)\n",
         headline(rows),
+        "",
+        "## `best` against `paper-cp` (time, energy, compute, gap)\n",
+        best_table(rows),
         "",
         "## Computational time (s)\n",
         compute_table(rows),

@@ -10,7 +10,9 @@ so that the same input gives the same tour).
 
 from __future__ import annotations
 
+import hashlib
 import time
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -120,6 +122,17 @@ def _routing(
     return tuple(order)
 
 
+#: Tours already solved, by matrix and solver limits: planners that ask for
+#: the same tour twice in one plan (``best`` runs several) get it at once.
+_CACHE: OrderedDict[tuple, TourResult] = OrderedDict()
+_CACHE_SIZE = 128
+
+
+def clear_tour_cache() -> None:
+    """Forget every cached tour."""
+    _CACHE.clear()
+
+
 def solve_tour(
     distances: np.ndarray,
     *,
@@ -150,6 +163,15 @@ def solve_tour(
     if not time_limit > 0:
         raise InputError(f"time limit must be positive, got {time_limit!r}")
     n = len(d)
+    key = (
+        hashlib.sha1(np.ascontiguousarray(d).tobytes()).hexdigest(),
+        d.shape,
+        solution_limit,
+        exact_up_to,
+    )
+    if key in _CACHE:
+        _CACHE.move_to_end(key)
+        return _CACHE[key]
     if n <= 2:
         order, method, optimal = tuple(range(n)), "exact", True
     elif n <= exact_up_to:
@@ -157,10 +179,14 @@ def solve_tour(
     else:
         order = _routing(d, time_limit, solution_limit)
         method, optimal = "routing", False
-    return TourResult(
+    result = TourResult(
         order=order,
         length=tour_length(d, order),
         method=method,
         optimal=optimal,
         seconds=time.perf_counter() - start,
     )
+    _CACHE[key] = result
+    if len(_CACHE) > _CACHE_SIZE:
+        _CACHE.popitem(last=False)
+    return result

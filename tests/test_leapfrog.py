@@ -1,0 +1,132 @@
+"""The leapfrog planner: exact split, verified plans, lazy recharges."""
+
+import itertools
+
+import numpy as np
+import pytest
+from conftest import assert_valid
+
+from uavugv import UAV, UGV, RechargeModel, plan
+from uavugv.bounds import mission_lower_bound, one_tree_bound
+from uavugv.exhaustive import exhaustive_leapfrog
+from uavugv.generate import free_scenario, road_scenario
+from uavugv.ground import Ground
+from uavugv.leapfrog import leapfrog, split_tour
+from uavugv.suites import make_scenario
+from uavugv.tour import tour_length
+
+
+def split_cost(ground, order, legs, uav, ugv):
+    """The split objective of explicit legs, recomputed independently."""
+    s = ground.scenario
+    xy = np.vstack([s.depot, s.points[list(order)], s.depot])
+    sites = [0, *(int(ground.point_sites[p]) for p in order), 0]
+    total = 0.0
+    for i, j in legs:
+        drive = ground.distances[sites[i], sites[j]] / ugv.speed
+        if j == i + 1:
+            total += drive
+            continue
+        f = np.hypot(*np.diff(xy[i : j + 1], axis=0).T).sum() / uav.speed
+        if uav.power * f > uav.usable_energy:
+            return np.inf
+        total += max(drive, f)
+        if j != len(sites) - 1:
+            total += uav.recharge.duration(uav.power * f)
+    return total
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_split_is_optimal_by_brute_force(seed):
+    """The DP's split equals the best of all 2^n rendezvous subsets."""
+    uav, ugv = UAV(), UGV()
+    s = free_scenario("small", 9, seed=seed)
+    g = Ground.of(s)
+    order = list(range(9))
+    cost, legs = split_tour(g, order, uav, ugv)
+    assert split_cost(g, order, legs, uav, ugv) == pytest.approx(cost)
+    best = np.inf
+    for mask in itertools.product([0, 1], repeat=9):
+        stops = [0] + [k + 1 for k in range(9) if mask[k]] + [10]
+        legs_ = list(itertools.pairwise(stops))
+        best = min(best, split_cost(g, order, legs_, uav, ugv))
+    assert cost == pytest.approx(best)
+
+
+@pytest.mark.parametrize(
+    "scenario",
+    [
+        free_scenario("small", seed=3),
+        road_scenario("small", "A", seed=4),
+        road_scenario("small", "B", seed=5),
+        make_scenario("road", "medium", 2),
+    ],
+    ids=["free", "roadA", "roadB", "roadB-medium"],
+)
+def test_leapfrog_plans_verify(scenario):
+    """Leapfrog plans of every terrain kind pass the verifier."""
+    p = leapfrog(Ground.of(scenario), UAV(), UGV(), time_limit=10)
+    assert p is not None
+    assert_valid(p)
+
+
+def test_never_longer_than_the_ugv_driving_the_same_tour():
+    """The split is at most the UGV alone on the same giant tour."""
+    s = free_scenario("small", 20, seed=8)
+    g = Ground.of(s)
+    order = list(range(20))
+    cost, _ = split_tour(g, order, UAV(), UGV())
+    xy = np.vstack([s.depot, s.points])
+    d = np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1))
+    alone = tour_length(d, [0, *(p + 1 for p in order)]) / UGV().speed
+    assert cost <= alone + 1e-6
+
+
+@pytest.mark.parametrize("model", ["rate", "constant"])
+def test_recharges_are_partial_and_lazy(model):
+    """Recharges put back at most what the next flight uses."""
+    uav = UAV(recharge=RechargeModel(model))
+    p = leapfrog(
+        Ground.of(free_scenario("small", seed=6, uav=uav)),
+        uav,
+        UGV(),
+        time_limit=10,
+    )
+    assert_valid(p)
+    legs = p.uav_legs
+    for k, leg in enumerate(legs):
+        if leg.mode != "recharge":
+            continue
+        nxt = next(x for x in legs[k + 1 :] if x.mode == "fly")
+        used = nxt.fuel0 - nxt.fuel1
+        if model == "rate":
+            assert leg.fuel1 - leg.fuel0 <= used + 1e-3
+        assert leg.fuel0 < used  # charged only because it had to
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_one_tree_bound_below_the_shortest_tour(seed):
+    """The 1-tree bound never exceeds the exact tour (brute force)."""
+    rng = np.random.default_rng(seed)
+    xy = rng.random((7, 2)) * 1000
+    d = np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1))
+    best = min(
+        tour_length(d, (0, *q)) for q in itertools.permutations(range(1, 7))
+    )
+    assert one_tree_bound(xy) <= best + 1e-9
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_tiny_best_against_exhaustive_search(seed):
+    """On 6 points: bound <= exhaustive optimum <= leapfrog's split."""
+    uav, ugv = UAV(), UGV()
+    s = free_scenario(1.0, 6, seed=seed)
+    g = Ground.of(s)
+    exact = exhaustive_leapfrog(g, uav, ugv)
+    assert_valid(exact)
+    best = plan(s, "best")
+    assert_valid(best)
+    frog = best.info["candidates"]["leapfrog"]["mission_time"]
+    assert exact.mission_time <= frog + 1e-6
+    bound = mission_lower_bound(s, uav, ugv)["bound"]
+    assert bound <= exact.mission_time and bound <= best.mission_time
