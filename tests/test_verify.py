@@ -83,3 +83,22 @@ def test_corruption_is_caught(good, how, message):
 def test_not_a_plan():
     """A file of another format is refused."""
     assert not verify({"format": "something"}).ok
+
+
+def test_garbage_never_raises(good):
+    """Structurally broken plan files give a report, not an exception."""
+    import random
+
+    rng = random.Random(0)
+    keys = ["uav_legs", "ugv_legs", "road", "uav", "ugv", "points", "depot"]
+    junk = [None, "x", 3, [], {}, [[1]], [["a", "b"]], {"nodes": 1}]
+    for _ in range(200):
+        d = copy.deepcopy(good)
+        key = rng.choice(keys)
+        if key.endswith("legs") and d[key] and rng.random() < 0.5:
+            leg = rng.choice(d[key])
+            leg[rng.choice(list(leg))] = rng.choice(junk)
+        else:
+            d[key] = rng.choice(junk)
+        report = verify(d)
+        assert isinstance(report.violations, tuple)

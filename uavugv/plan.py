@@ -326,6 +326,24 @@ def write_json(path, data: dict) -> Path:
     return path
 
 
+def write_text(path, text: str) -> Path:
+    """Write a text file atomically: a temporary file renamed into place."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(
+        dir=path.parent, prefix=f".{path.name}.", suffix=".tmp"
+    )
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
 def read_json(path) -> dict:
     """Read a JSON object from a file, with a one-line error if it fails."""
     path = Path(path)

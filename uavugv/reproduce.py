@@ -19,7 +19,7 @@ from pathlib import Path
 
 from .bounds import mission_lower_bound
 from .errors import InfeasibleError, InputError
-from .plan import load_plan, read_json, write_json
+from .plan import load_plan, read_json, write_json, write_text
 from .planner import METHODS, plan
 from .report import best_table, compute_table, headline, paper_tables
 from .suites import SCALES, SUITES, load, peer_folder, suite_files
@@ -375,7 +375,7 @@ def write_reports(
         "",
         paper_tables(rows),
     ]
-    (out / f"{name}.md").write_text("\n".join(text) + "\n")
+    write_text(out / f"{name}.md", "\n".join(text) + "\n")
     if figures:
         from .plotting.plot_results import write_figures
 

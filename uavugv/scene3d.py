@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .plan import Plan
+from .plan import Plan, write_text
 from .playback import state_at
 
 UAV_RGB = (31, 119, 180)
@@ -307,9 +307,4 @@ def export_html(
     finally:
         with contextlib.redirect_stdout(io.StringIO()):
             server.stop()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(html, encoding="utf-8")
-    tmp.replace(path)
-    return path
+    return write_text(path, html)

@@ -80,8 +80,16 @@ def verify(data) -> Report:
     Parameters
     ----------
     data
-        The parsed JSON of a plan file, or a :class:`Plan`.
+        The parsed JSON of a plan file, or a :class:`Plan`. Malformed
+        contents give a report naming the problem, never an exception.
     """
+    try:
+        return _verify(data)
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as e:
+        return Report((f"unreadable plan: {type(e).__name__} {e}",), None)
+
+
+def _verify(data) -> Report:
     if isinstance(data, Plan):
         data = data.to_dict()
     bad: list[str] = []
