@@ -79,3 +79,14 @@ def test_subproblem_index_is_checked(road_plan):
         plot_subproblem(road_plan, 99)
     plot_subproblems(road_plan)
     plt.close("all")
+
+
+def test_allocation_only_draws_no_flights(road_plan):
+    """flights=False draws the allocation (Fig. 3c-d) without flights."""
+    with_flights, alone = plt.subplots()[1], plt.subplots()[1]
+    plot_subproblem(road_plan, 0, ax=with_flights)
+    plot_subproblem(road_plan, 0, ax=alone, flights=False)
+    sp = road_plan.info["subproblems"][0]
+    n = bool(sp["first"]) + len(sp["sorties"]) + len(sp["origin_sorties"])
+    assert len(with_flights.lines) - len(alone.lines) == n
+    plt.close("all")

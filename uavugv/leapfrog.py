@@ -148,13 +148,8 @@ def build_leapfrog(
         else:
             b.ugv_wait_until(b.uav_time)
         b.ugv_stop()  # the UGV stops to take the UAV on board
-    uav_legs, ugv_legs = b.legs()
-    return Plan(
+    return b.to_plan(
         s,
-        uav,
-        ugv,
-        uav_legs,
-        ugv_legs,
         method,
         info={
             "stops": [

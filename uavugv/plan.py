@@ -307,23 +307,9 @@ def _json_default(value):
 
 
 def write_json(path, data: dict) -> Path:
-    """Write JSON atomically: a temporary file renamed into place."""
-    path = Path(path)
-    if path.parent and not path.parent.exists():
-        path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(
-        dir=path.parent, prefix=f".{path.name}.", suffix=".tmp"
-    )
-    try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(data, f, default=_json_default, allow_nan=False)
-            f.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+    """Write JSON atomically (see :func:`write_text`)."""
+    text = json.dumps(data, default=_json_default, allow_nan=False)
+    return write_text(path, text + "\n")
 
 
 def write_text(path, text: str) -> Path:

@@ -264,13 +264,8 @@ def _ugv_only(ground, uav, ugv, options, budget) -> Plan:
         if a != b:
             builder.ugv_drive(*ground.drive(a, b))
     builder.uav_wait_until(builder.ugv_time)
-    uav_legs, ugv_legs = builder.legs()
-    return Plan(
+    return builder.to_plan(
         scenario,
-        uav,
-        ugv,
-        uav_legs,
-        ugv_legs,
         "ugv-only",
         info={
             "stops": [],
@@ -431,13 +426,8 @@ def paper_mission(
                     "stop: allow riding"
                 )
             builder.uav_fly([tuple(sites[last]), scenario.depot])
-    uav_legs, ugv_legs = builder.legs()
-    return Plan(
+    return builder.to_plan(
         scenario,
-        uav,
-        ugv,
-        uav_legs,
-        ugv_legs,
         method,
         info={
             "stops": [list(map(float, sites[s])) for s in order[1:]],

@@ -30,8 +30,9 @@ from dataclasses import dataclass
 from itertools import pairwise
 
 import numpy as np
-from ortools.constraint_solver import pywrapcp, routing_enums_pb2
+from ortools.constraint_solver import pywrapcp
 
+from ._routing import search_parameters
 from .errors import InfeasibleError, InputError
 from .vehicles import UAV
 
@@ -299,15 +300,7 @@ def solve_sorties(
         routing.End(0), math.floor(drive_time * _US), _COST_SCALE
     )
 
-    params = pywrapcp.DefaultRoutingSearchParameters()
-    params.first_solution_strategy = (
-        routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
-    )
-    params.local_search_metaheuristic = (
-        routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
-    )
-    params.time_limit.FromMilliseconds(max(1, int(time_limit * 1000)))
-    params.solution_limit = solution_limit
+    params = search_parameters(time_limit, solution_limit)
     routing.CloseModelWithParameters(params)
     init = [[]] + [[] for _ in range(n_o)] + [[] for _ in range(n_d)]
     for k, r in enumerate(o_init):

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from itertools import pairwise
 
-from .plan import Leg, Point
+from .plan import Leg, Plan, Point
 from .vehicles import UAV, UGV
 
 
@@ -160,6 +160,13 @@ class MissionBuilder:
                 )
                 self.uav_at = leg.end
         self.uav_time = t1
+
+    def to_plan(self, scenario, method: str, info: dict) -> Plan:
+        """The finished plan of ``scenario``."""
+        uav_legs, ugv_legs = self.legs()
+        return Plan(
+            scenario, self.uav, self.ugv, uav_legs, ugv_legs, method, info
+        )
 
     def legs(self) -> tuple[tuple[Leg, ...], tuple[Leg, ...]]:
         """The finished timelines (a stationary leg for an idle vehicle)."""

@@ -16,8 +16,9 @@ from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
-from ortools.constraint_solver import pywrapcp, routing_enums_pb2
+from ortools.constraint_solver import pywrapcp
 
+from ._routing import search_parameters
 from .errors import InputError
 
 
@@ -102,15 +103,7 @@ def _routing(
     routing = pywrapcp.RoutingModel(manager)
     transit = routing.RegisterTransitMatrix(matrix)
     routing.SetArcCostEvaluatorOfAllVehicles(transit)
-    params = pywrapcp.DefaultRoutingSearchParameters()
-    params.first_solution_strategy = (
-        routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
-    )
-    params.local_search_metaheuristic = (
-        routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
-    )
-    params.time_limit.FromMilliseconds(max(1, int(time_limit * 1000)))
-    params.solution_limit = solution_limit
+    params = search_parameters(time_limit, solution_limit)
     solution = routing.SolveWithParameters(params)
     if solution is None:  # pragma: no cover - a TSP always has a tour
         raise InputError("the tour solver found no tour: raise the time limit")

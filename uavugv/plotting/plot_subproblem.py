@@ -9,12 +9,15 @@ from ..plan import Plan
 from ._style import STOP, UAV, UGV, axes, draw_ground, finish_map, km
 
 
-def plot_subproblem(plan: Plan, index: int, ax=None) -> None:
+def plot_subproblem(
+    plan: Plan, index: int, ax=None, *, flights: bool = True
+) -> None:
     """One subproblem: its stops, allocated points and flights.
 
-    Paper Fig. 3c-d (allocation) and Fig. 4a-b (solution) in one figure:
-    the UGV's leg from O to D, the coverage circle of D, the points given to
-    this subproblem and the UAV's flights that visit them.
+    The UGV's leg from O to D, the coverage circle of D and the points given
+    to this subproblem: the allocation of paper Fig. 3c-d; with ``flights``
+    (default) also the UAV's flights that visit them, the solution of
+    Fig. 4a-b.
     """
     subproblems = plan.info.get("subproblems") or []
     if not 0 <= index < len(subproblems):
@@ -43,14 +46,14 @@ def plot_subproblem(plan: Plan, index: int, ax=None) -> None:
             zorder=5,
             label=f"{len(mine)} allocated points",
         )
-    flights = []
+    routes = []
     if sp["first"]:
-        flights.append((sp["origin"], sp["first"], sp["destination"]))
+        routes.append((sp["origin"], sp["first"], sp["destination"]))
     for r in sp["origin_sorties"]:
-        flights.append((sp["origin"], r, sp["origin"]))
+        routes.append((sp["origin"], r, sp["origin"]))
     for r in sp["sorties"]:
-        flights.append((sp["destination"], r, sp["destination"]))
-    for k, (a, route, b) in enumerate(flights):
+        routes.append((sp["destination"], r, sp["destination"]))
+    for k, (a, route, b) in enumerate(routes if flights else []):
         path = km([a, *(pts[i] for i in route), b])
         ax.plot(
             *path.T,
@@ -59,7 +62,7 @@ def plot_subproblem(plan: Plan, index: int, ax=None) -> None:
             ls="--",
             label="UAV flights" if k == 0 else None,
         )
-    how = "rides" if sp["ride"] else f"{len(flights)} flights"
+    how = "rides" if sp["ride"] else f"{len(routes)} flights"
     finish_map(ax, f"subproblem {index + 1}: {len(mine)} points, {how}")
     ax.autoscale_view()
     ax.legend(loc="best", fontsize="x-small")
