@@ -36,6 +36,19 @@ def improvements(rows, metric: str) -> dict:
     return out
 
 
+def _names(rows, suite: str, scale: str, recharge: str) -> list[str]:
+    """The scenarios of one suite, scale and recharge model, sorted."""
+    return sorted(
+        {
+            r["scenario"]
+            for r in rows
+            if r["suite"] == suite
+            and r["scale"] == scale
+            and r["recharge"] == recharge
+        }
+    )
+
+
 def _methods(rows):
     seen = []
     for r in rows:
@@ -71,15 +84,7 @@ def paper_tables(rows) -> str:
             parts.append("| " + " | ".join(head) + " |")
             parts.append("|" + "---|" * len(head))
             for scale in ("small", "medium", "large"):
-                names = sorted(
-                    {
-                        r["scenario"]
-                        for r in rows
-                        if r["suite"] == suite
-                        and r["scale"] == scale
-                        and r["recharge"] == recharge
-                    }
-                )
+                names = _names(rows, suite, scale, recharge)
                 for name in names:
                     cells = [scale, name]
                     for m in methods:
@@ -212,15 +217,7 @@ def best_table(rows, method: str = "best", versus: str = "paper-cp") -> str:
         key=lambda g: (g[0], ("small", "medium", "large").index(g[1]), g[2]),
     )
     for suite, scale, recharge in groups:
-        names = sorted(
-            {
-                r["scenario"]
-                for r in rows
-                if r["suite"] == suite
-                and r["scale"] == scale
-                and r["recharge"] == recharge
-            }
-        )
+        names = _names(rows, suite, scale, recharge)
         pairs = [
             (
                 by.get((suite, scale, n, recharge, versus)),
