@@ -117,6 +117,17 @@ def _table(rows, baseline: Plan | None) -> str:
     return "\n".join(lines)
 
 
+def _bound_line(p: Plan) -> str:
+    """The lower bound on any mission and how far this plan is from it."""
+    bound = p.info.get("lower_bound", {}).get("bound", 0.0)
+    gap = p.info.get("gap", 0.0)
+    return (
+        f"lower bound on any mission: {bound / 60:.1f} min (gap "
+        f"{100 * gap:.0f} %: no plan can be shorter than "
+        f"{100 * (1 - gap):.0f} % of this {p.method} mission)"
+    )
+
+
 def _try_baseline(scenario, uav, ugv, options) -> Plan | None:
     try:
         return plan(scenario, "ugv-only", uav=uav, ugv=ugv, options=options)
@@ -163,6 +174,7 @@ def cmd_plan(args) -> int:
     print(scenario.describe())
     rows = [result] if baseline in (None, result) else [result, baseline]
     print(_table(rows, baseline))
+    print(_bound_line(result))
     if args.out:
         result.save(args.out)
         print(f"plan written to {args.out}")
@@ -207,6 +219,7 @@ def cmd_demo(args) -> int:
         print(f"  planning with {method} ...", flush=True)
         plans.append(plan(scenario, method, uav=uav, ugv=ugv, options=options))
     print(_table(plans, plans[0]))
+    print(_bound_line(plans[-1]))
     write_scenario(scenario, out / "scenario.json")
     bad = 0
     for p in plans:
