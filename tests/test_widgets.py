@@ -33,3 +33,12 @@ def test_scale_factor_grows_the_map():
     widget.scale.value = 4.0
     assert widget.plan.scenario.extent > small
     assert_valid(widget.plan)
+
+
+def test_best_method_in_the_widget():
+    """The method control offers best, which plans and verifies."""
+    widget = PlannerWidget(n_points=8, seed=1)
+    assert "best" in widget.method.options
+    widget.method.value = "best"
+    assert widget.plan.method == "best"
+    assert_valid(widget.plan)

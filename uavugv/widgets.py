@@ -83,7 +83,7 @@ class PlannerWidget:
             value=seed, min=0, max=10**6, description="seed", style=style
         )
         self.method = w.Dropdown(
-            options=["paper-greedy", "paper-cp", "ugv-only"],
+            options=["paper-greedy", "paper-cp", "best", "ugv-only"],
             value=method,
             description="method",
             style=style,
