@@ -1,6 +1,6 @@
 """Benchmark (not a test): best against exhaustive search on tiny scenarios.
 
-Usage: python benchmarks/bench_tiny.py [--seeds 10] [--points 7]
+Usage: python benchmarks/bench_tiny.py [--seeds 10] [--points 6]
 
 For free-terrain scenarios of a few points (scale factor 1, so stops are
 needed), compares the mission time of ``best`` with the exhaustive optimum
@@ -13,13 +13,13 @@ import statistics
 
 from uavugv import UAV, UGV, plan
 from uavugv.bounds import mission_lower_bound
-from uavugv.exhaustive import exhaustive_leapfrog
+from uavugv.exhaustive import exhaustive
 from uavugv.generate import free_scenario
 from uavugv.ground import Ground
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--seeds", type=int, default=10)
-ap.add_argument("--points", type=int, default=7)
+ap.add_argument("--points", type=int, default=6)
 args = ap.parse_args()
 ratios, gaps = [], []
 print(
@@ -29,7 +29,7 @@ print(
 for seed in range(args.seeds):
     s = free_scenario(1.0, args.points, seed=seed)
     best = plan(s, "best")
-    exact = exhaustive_leapfrog(Ground.of(s), UAV(), UGV())
+    exact = exhaustive(Ground.of(s), UAV(), UGV())
     bound = mission_lower_bound(s, UAV(), UGV())["bound"]
     ratios.append(best.mission_time / exact.mission_time)
     gaps.append(1 - bound / exact.mission_time)

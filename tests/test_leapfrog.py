@@ -8,7 +8,7 @@ from conftest import assert_valid
 
 from uavugv import UAV, UGV, RechargeModel, plan
 from uavugv.bounds import mission_lower_bound, one_tree_bound
-from uavugv.exhaustive import exhaustive_leapfrog
+from uavugv.exhaustive import exhaustive, exhaustive_leapfrog
 from uavugv.generate import free_scenario, road_scenario
 from uavugv.ground import Ground
 from uavugv.leapfrog import leapfrog, split_tour
@@ -122,8 +122,9 @@ def test_tiny_best_against_exhaustive_search(seed):
     uav, ugv = UAV(), UGV()
     s = free_scenario(1.0, 6, seed=seed)
     g = Ground.of(s)
-    exact = exhaustive_leapfrog(g, uav, ugv)
+    exact = exhaustive(g, uav, ugv)
     assert_valid(exact)
+    assert exact.mission_time <= exhaustive_leapfrog(g, uav, ugv).mission_time
     best = plan(s, "best")
     assert_valid(best)
     frog = best.info["candidates"]["leapfrog"]["mission_time"]

@@ -1,24 +1,33 @@
 """Exhaustive search on tiny scenarios, to judge the heuristics.
 
 :func:`exhaustive_leapfrog` tries every visiting order of the points (n!
-orders; meant for n <= 8) and, for each, every way of splitting it into UGV
-rendezvous and UAV flights (the exact split of :mod:`uavugv.leapfrog`):
-the optimum over that whole family of plans, with rendezvous at stop
-candidates (the points the UGV can visit, and the depot). It is not the
-optimum over every plan MODEL.md allows (a flight may also span several
-UGV moves, or rendezvous at a road node that is not a point); the lower
-bound of :mod:`uavugv.bounds` brackets that optimum from below.
+orders; meant for n <= 8) and, for each, the best way of splitting it into
+UGV rendezvous and UAV flights (the exact split of :mod:`uavugv.leapfrog`).
+:func:`exhaustive_with_spans` (n <= 6) also lets a UAV flight span several
+UGV moves (the UGV stops at other points while the UAV is in the air).
+:func:`exhaustive` is the better of the two.
+
+Rendezvous are at stop candidates (the points the UGV can visit, and the
+depot). The search is exact for the split objective (a full recharge after
+every flight, paid at landing); the plans are then built with lazy
+recharges, which can only shorten them, and the shortest built plan of a
+shortlist is returned. It is not the optimum over every plan MODEL.md
+allows; the lower bound of :mod:`uavugv.bounds` brackets that from below.
 """
 
 from __future__ import annotations
 
 import heapq
 import itertools
+import math
+
+import numpy as np
 
 from .errors import InputError
 from .ground import Ground
 from .leapfrog import build_leapfrog, split_tour
 from .plan import Plan
+from .timeline import MissionBuilder
 from .vehicles import UAV, UGV
 
 
@@ -46,3 +55,152 @@ def exhaustive_leapfrog(
         if best is None or p.mission_time < best.mission_time:
             best = p
     return best
+
+
+def split_with_spans(ground: Ground, order, uav: UAV, ugv: UGV):
+    """Like :func:`uavugv.leapfrog.split_tour`, but a UAV flight may span
+    several UGV moves: between two rendezvous i < j the UGV may stop at any
+    subset S of the points in between that it can visit, while the UAV
+    flies the others. Exponential in the gap: for tiny scenarios only.
+
+    Returns (cost, legs) with legs (i, j, S) or ``None``.
+    """
+    s = ground.scenario
+    order = list(order)
+    n = len(order)
+    xy = np.vstack([s.depot, s.points[order], s.depot])
+    sites = [0, *(int(ground.point_sites[p]) for p in order), 0]
+    meet = [k for k in range(n + 2) if sites[k] >= 0]
+    cap = uav.usable_energy - 1e-6
+    recharge = uav.recharge.duration
+    best = {0: (0.0, None, ())}
+    for j in meet[1:]:
+        for i in [r for r in meet if r < j]:
+            if i not in best:
+                continue
+            between = list(range(i + 1, j))
+            optional = [k for k in between if sites[k] >= 0]
+            for size in range(len(optional) + 1):
+                for stops in itertools.combinations(optional, size):
+                    way = [i, *stops, j]
+                    drive = (
+                        sum(
+                            ground.distances[sites[a], sites[b]]
+                            for a, b in itertools.pairwise(way)
+                        )
+                        / ugv.speed
+                    )
+                    flown = [i, *(k for k in between if k not in stops), j]
+                    if len(flown) == 2:
+                        cost = drive
+                    else:
+                        f = np.hypot(*np.diff(xy[flown], axis=0).T).sum()
+                        f /= uav.speed
+                        if uav.power * f > cap:
+                            continue
+                        cost = max(drive, f)
+                        if j != n + 1:
+                            cost += recharge(uav.power * f)
+                    total = best[i][0] + cost
+                    if j not in best or total < best[j][0]:
+                        best[j] = (total, i, stops)
+    if n + 1 not in best:
+        return None
+    legs = []
+    j = n + 1
+    while j:
+        _, i, stops = best[j]
+        legs.append((i, j, stops))
+        j = i
+    return best[n + 1][0], legs[::-1]
+
+
+def build_with_spans(
+    ground: Ground, order, legs, uav: UAV, ugv: UGV, method: str = "exhaustive"
+) -> Plan:
+    """The timeline of :func:`split_with_spans` legs, lazy recharges."""
+    s = ground.scenario
+    order = list(order)
+    seq = [
+        tuple(s.depot),
+        *(tuple(map(float, s.points[p])) for p in order),
+        tuple(s.depot),
+    ]
+    sites = [0, *(int(ground.point_sites[p]) for p in order), 0]
+    b = MissionBuilder(s.depot, uav, ugv)
+    at_depot = [
+        i for i in range(s.n_points) if math.dist(s.points[i], s.depot) <= 1.0
+    ]
+    if at_depot:
+        b._ugv_visit_here(at_depot)
+
+    def drive_through(way):
+        spans = []
+        for a, c in itertools.pairwise(way):
+            if sites[a] != sites[c]:
+                spans.append(b.ugv_drive(*ground.drive(sites[a], sites[c])))
+        return spans
+
+    for i, j, stops in legs:
+        between = list(range(i + 1, j))
+        flown = [k for k in between if k not in stops]
+        way = [i, *stops, j]
+        if not flown:
+            for t0, t1 in drive_through(way):
+                b.uav_ride(t0, t1)
+            continue
+        route = [seq[k] for k in (i, *flown, j)]
+        need = (
+            uav.power
+            * sum(math.dist(a, c) for a, c in itertools.pairwise(route))
+            / uav.speed
+        )
+        short = need - (b.fuel - uav.reserve)
+        if short > 0:
+            b.uav_recharge(
+                min(short * (1 + 1e-12) + 1e-9, uav.capacity - b.fuel)
+            )
+            b.ugv_wait_until(b.uav_time)
+        b.uav_wait_until(b.ugv_time)
+        b.ugv_wait_until(b.uav_time)
+        drive_through(way)
+        b.uav_fly(route, [order[k - 1] for k in flown])
+        if b.uav_time < b.ugv_time:
+            b.uav_wait_until(b.ugv_time)
+        else:
+            b.ugv_wait_until(b.uav_time)
+        b.ugv_stop()
+    return b.to_plan(s, method, info={"stops": [], "tour": order})
+
+
+def exhaustive_with_spans(
+    ground: Ground, uav: UAV, ugv: UGV, *, shortlist: int = 200
+) -> Plan | None:
+    """Best plan over every order and every spanning split (n <= 6)."""
+    n = ground.scenario.n_points
+    if n > 6:
+        raise InputError(
+            f"spanning exhaustive search is for <= 6 points, got {n}"
+        )
+    ranked = []
+    for order in itertools.permutations(range(n)):
+        split = split_with_spans(ground, order, uav, ugv)
+        if split is not None:
+            ranked.append((split[0], order, split[1]))
+    best = None
+    for _, order, legs in heapq.nsmallest(
+        shortlist, ranked, key=lambda r: r[0]
+    ):
+        p = build_with_spans(ground, order, legs, uav, ugv)
+        if best is None or p.mission_time < best.mission_time:
+            best = p
+    return best
+
+
+def exhaustive(ground: Ground, uav: UAV, ugv: UGV) -> Plan | None:
+    """The better of both exhaustive searches (spans only up to 6 points)."""
+    found = [exhaustive_leapfrog(ground, uav, ugv)]
+    if ground.scenario.n_points <= 6:
+        found.append(exhaustive_with_spans(ground, uav, ugv))
+    found = [p for p in found if p is not None]
+    return min(found, key=lambda p: p.mission_time) if found else None
