@@ -11,39 +11,51 @@ from uavugv.bounds import mission_lower_bound, one_tree_bound
 from uavugv.exhaustive import exhaustive, exhaustive_leapfrog
 from uavugv.generate import free_scenario, road_scenario
 from uavugv.ground import Ground
-from uavugv.leapfrog import leapfrog, split_tour
+from uavugv.leapfrog import build_leapfrog, leapfrog, split_tour
 from uavugv.suites import make_scenario
 from uavugv.tour import tour_length
 
 
 def split_cost(ground, order, legs, uav, ugv):
-    """The split objective of explicit legs, recomputed independently."""
+    """Mission time of explicit legs with lazy recharges, simulated
+    independently of the DP."""
     s = ground.scenario
     xy = np.vstack([s.depot, s.points[list(order)], s.depot])
     sites = [0, *(int(ground.point_sites[p]) for p in order), 0]
-    total = 0.0
+    t, fuel = 0.0, uav.capacity
     for i, j in legs:
         drive = ground.distances[sites[i], sites[j]] / ugv.speed
         if j == i + 1:
-            total += drive
+            t += drive
             continue
         f = np.hypot(*np.diff(xy[i : j + 1], axis=0).T).sum() / uav.speed
-        if uav.power * f > uav.usable_energy:
+        need = uav.power * f
+        if need > uav.usable_energy:
             return np.inf
-        total += max(drive, f)
-        if j != len(sites) - 1:
-            total += uav.recharge.duration(uav.power * f)
-    return total
+        short = need - (fuel - uav.reserve)
+        if short > 0:
+            t += uav.recharge.duration(short)
+            fuel = (
+                fuel + short
+                if uav.recharge.model == "rate"
+                else (uav.capacity)
+            )
+        t += max(drive, f)
+        fuel -= need
+    return t
 
 
 @pytest.mark.parametrize("seed", range(4))
 def test_split_is_optimal_by_brute_force(seed):
-    """The DP's split equals the best of all 2^n rendezvous subsets."""
+    """The DP's split equals the best of all 2^n rendezvous subsets, and
+    its cost is the built plan's mission time."""
     uav, ugv = UAV(), UGV()
     s = free_scenario("small", 9, seed=seed)
     g = Ground.of(s)
     order = list(range(9))
     cost, legs = split_tour(g, order, uav, ugv)
+    built = build_leapfrog(g, order, legs, uav, ugv)
+    assert built.mission_time == pytest.approx(cost)
     assert split_cost(g, order, legs, uav, ugv) == pytest.approx(cost)
     best = np.inf
     for mask in itertools.product([0, 1], repeat=9):

@@ -6,22 +6,23 @@ the UAV works while the UGV drives:
 
 1. A giant tour through every point from the depot (the shortest closed
    tour, flown distances).
-2. An exact dynamic programme splits it: the UGV drives from rendezvous to
+2. A dynamic programme splits it: the UGV drives from rendezvous to
    rendezvous (points it can visit, and the depot) and the UAV flies the
    points between two consecutive rendezvous while the UGV drives the
-   chord; where nothing lies between, the UAV rides. A leg costs
-   ``max(drive, flight) + recharge(flight)``; the split minimises the sum,
-   so the mission is never longer than the UGV driving the same tour
-   alone (the split where the UAV only rides).
-3. The timeline recharges lazily: the UAV is charged at a rendezvous only
-   by what its next flight needs (partial recharges, never above capacity),
-   and not at all before the last flight home.
+   chord; where nothing lies between, the UAV rides. The UAV recharges
+   lazily: at a rendezvous, only what its next flight lacks (partial
+   recharges, never above capacity; none before the last flight home).
+   The programme tracks (time, fuel) labels, so its cost is the built
+   mission's time, and the split where the UAV only rides is among those
+   it weighs: the mission is never longer than the UGV driving the same
+   tour alone.
 
 Giant tours tried, each in both directions: the shortest flown tour, and
 on a road network the UGV's shortest road tour through the points it can
 visit with the others inserted where they lengthen the flown tour least
 (this keeps off-road points next to road points a flight can reach). The
-shortest mission is kept.
+tour whose split is shortest is then improved by Or-opt moves judged by
+the split itself (:func:`improve_tour`).
 """
 
 from __future__ import annotations
@@ -41,14 +42,44 @@ from .vehicles import UAV, UGV
 _MARGIN = 1e-6
 
 
-def split_tour(ground: Ground, order, uav: UAV, ugv: UGV):
+def _prune(labels, uav: UAV, keep: int):
+    """The labels no other label dominates, fastest first, at most ``keep``.
+
+    A label is (time, fuel, ...). One dominates another if it is no later
+    and has no less fuel, or, under the rate model, if it could charge up
+    to the other's fuel (the UGV stands at every rendezvous) and still be
+    no later.
+    """
+    rate = uav.recharge.model == "rate"
+    out = []
+    for lab in sorted(labels, key=lambda x: (x[0], -x[1])):
+        t, fuel = lab[0], lab[1]
+        if any(
+            f1 >= fuel - 1e-9
+            or (rate and t1 + (fuel - f1) / uav.recharge.power <= t + 1e-9)
+            for t1, f1, *_ in out
+        ):
+            continue
+        out.append(lab)
+        if len(out) >= keep:
+            break
+    return out
+
+
+def split_tour(ground: Ground, order, uav: UAV, ugv: UGV, *, keep: int = 12):
     """Best split of the tour ``order`` (point ids) into UAV and UGV work.
+
+    A label-setting dynamic programme over the rendezvous: each label is a
+    (time, fuel) state, legs charge lazily (only the deficit of the next
+    flight, the UGV standing by), so the cost is the mission time of the
+    plan :func:`build_leapfrog` builds. At most ``keep`` non-dominated
+    labels are kept per rendezvous (exact when none is cut).
 
     Returns
     -------
     (cost, legs) or None
-        The estimated mission time, s, and the chosen legs as (i, j) pairs
-        of positions in ``[depot, *order, depot]``; ``None`` if no split is
+        The mission time, s, and the chosen legs as (i, j) pairs of
+        positions in ``[depot, *order, depot]``; ``None`` if no split is
         feasible (a point off the road too far from every rendezvous).
     """
     s = ground.scenario
@@ -63,35 +94,46 @@ def split_tour(ground: Ground, order, uav: UAV, ugv: UGV):
     hop = np.hypot(*np.diff(xy, axis=0).T)  # flown distance k -> k+1
     rendezvous = [k for k in range(n + 2) if sites[k] >= 0]
     cap = uav.usable_energy - _MARGIN
-    best = {0: (0.0, None)}
-    recharge = uav.recharge.duration
+    rate = uav.recharge.model == "rate"
+    front = {0: [(0.0, uav.capacity, None, None)]}
     for j in rendezvous[1:]:
+        labels = []
         for i in reversed([r for r in rendezvous if r < j]):
-            if i not in best:
+            if i not in front:
                 continue
-            flown = float(hop[i:j].sum())
-            f = flown / uav.speed
             drive = ground.distances[sites[i], sites[j]] / ugv.speed
-            if j == i + 1:
-                cost = drive  # nothing between: the UAV rides
-            else:
-                if uav.power * f > cap:
-                    break  # longer chunks only fly farther
-                cost = max(drive, f)
-                if j != n + 1:
-                    cost += recharge(uav.power * f)
-            total = best[i][0] + cost
-            if j not in best or total < best[j][0]:
-                best[j] = (total, i)
-    if n + 1 not in best:
+            if j == i + 1:  # nothing between: the UAV rides
+                labels += [
+                    (t + drive, fuel, i, lab)
+                    for lab in front[i]
+                    for t, fuel in [lab[:2]]
+                ]
+                continue
+            f = float(hop[i:j].sum()) / uav.speed
+            need = uav.power * f
+            if need > cap:
+                break  # longer chunks only fly farther
+            for lab in front[i]:
+                t, fuel = lab[0], lab[1]
+                short = need - (fuel - uav.reserve)
+                charge, full = 0.0, fuel
+                if short > 0:
+                    charge = uav.recharge.duration(short)
+                    full = fuel + short if rate else uav.capacity
+                labels.append(
+                    (t + charge + max(drive, f), full - need, i, lab)
+                )
+        if labels:
+            front[j] = _prune(labels, uav, keep)
+    if n + 1 not in front:
         return None
+    best = front[n + 1][0]
     legs = []
-    j = n + 1
-    while j:
-        i = best[j][1]
-        legs.append((i, j))
-        j = i
-    return best[n + 1][0], legs[::-1]
+    j, lab = n + 1, best
+    while lab[3] is not None:
+        legs.append((lab[2], j))
+        j, lab = lab[2], lab[3]
+    return best[0], legs[::-1]
 
 
 def build_leapfrog(
@@ -241,6 +283,73 @@ def _road_first(
     return seq[1:-1]
 
 
+def improve_tour(
+    ground: Ground,
+    order,
+    uav: UAV,
+    ugv: UGV,
+    *,
+    max_evals: int = 1500,
+    neighbours: int = 8,
+):
+    """Or-opt on the giant tour, judged by the split's mission time.
+
+    Moves a run of 1-3 points next to one of its ``neighbours`` nearest
+    points (either orientation), keeps the first move that shortens the
+    split mission, and repeats; stops after ``max_evals`` evaluations (a
+    count, not a clock, so the result is deterministic).
+
+    Returns
+    -------
+    (order, cost, legs) or None
+        The improved tour and its split; ``None`` if ``order`` has no
+        feasible split.
+    """
+    order = list(order)
+    split = split_tour(ground, order, uav, ugv)
+    if split is None:
+        return None
+    cost, legs = split
+    pts = ground.scenario.points
+    d = np.hypot(*(pts[:, None, :] - pts[None, :, :]).transpose(2, 0, 1))
+    near = np.argsort(d, axis=1, kind="stable")[:, 1 : neighbours + 1]
+    evals = 0
+    improved = True
+    while improved and evals < max_evals:
+        improved = False
+        for size in (1, 2, 3):
+            for i in range(len(order) - size + 1):
+                seg = order[i : i + size]
+                rest = order[:i] + order[i + size :]
+                where = {p: k for k, p in enumerate(rest)}
+                for q in near[seg[0]].tolist():
+                    if q not in where:
+                        continue
+                    k = where[q]
+                    for at, run in (
+                        (k, seg),
+                        (k + 1, seg),
+                        (k, seg[::-1]),
+                        (k + 1, seg[::-1]),
+                    ):
+                        candidate = rest[:at] + run + rest[at:]
+                        evals += 1
+                        trial = split_tour(ground, candidate, uav, ugv)
+                        if trial is not None and trial[0] < cost - 1e-6:
+                            order, (cost, legs) = candidate, trial
+                            improved = True
+                            break
+                        if evals >= max_evals:
+                            break
+                    if improved or evals >= max_evals:
+                        break
+                if improved or evals >= max_evals:
+                    break
+            if improved or evals >= max_evals:
+                break
+    return order, cost, legs
+
+
 def leapfrog(
     ground: Ground,
     uav: UAV,
@@ -268,9 +377,9 @@ def leapfrog(
     best = None
     for order in (t for base in tours for t in (base, base[::-1])):
         split = split_tour(ground, order, uav, ugv)
-        if split is None:
-            continue
-        candidate = build_leapfrog(ground, order, split[1], uav, ugv)
-        if best is None or candidate.mission_time < best.mission_time:
-            best = candidate
-    return best
+        if split is not None and (best is None or split[0] < best[1]):
+            best = (order, split[0])
+    if best is None:
+        return None
+    order, _, legs = improve_tour(ground, best[0], uav, ugv)
+    return build_leapfrog(ground, order, legs, uav, ugv)
