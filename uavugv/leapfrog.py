@@ -289,7 +289,7 @@ def improve_tour(
     uav: UAV,
     ugv: UGV,
     *,
-    max_evals: int = 1500,
+    max_evals: int = 500,
     neighbours: int = 8,
 ):
     """Or-opt on the giant tour, judged by the split's mission time.
