@@ -150,26 +150,11 @@ def build_with_spans(
                 b.uav_ride(t0, t1)
             continue
         route = [seq[k] for k in (i, *flown, j)]
-        need = (
-            uav.power
-            * sum(math.dist(a, c) for a, c in itertools.pairwise(route))
-            / uav.speed
+        b.fly_while_driving(
+            route,
+            [order[k - 1] for k in flown],
+            lambda way=way: drive_through(way),
         )
-        short = need - (b.fuel - uav.reserve)
-        if short > 0:
-            b.uav_recharge(
-                min(short * (1 + 1e-12) + 1e-9, uav.capacity - b.fuel)
-            )
-            b.ugv_wait_until(b.uav_time)
-        b.uav_wait_until(b.ugv_time)
-        b.ugv_wait_until(b.uav_time)
-        drive_through(way)
-        b.uav_fly(route, [order[k - 1] for k in flown])
-        if b.uav_time < b.ugv_time:
-            b.uav_wait_until(b.ugv_time)
-        else:
-            b.ugv_wait_until(b.uav_time)
-        b.ugv_stop()
     return b.to_plan(s, method, info={"stops": [], "tour": order})
 
 

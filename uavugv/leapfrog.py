@@ -28,7 +28,6 @@ the split itself (:func:`improve_tour`).
 from __future__ import annotations
 
 import math
-from itertools import pairwise
 
 import numpy as np
 
@@ -168,28 +167,12 @@ def build_leapfrog(
                 b.uav_ride(t0, t1)
             continue
         route = [seq_xy[k] for k in (i, *chunk, j)]
-        need = (
-            uav.power
-            * sum(math.dist(a, c) for a, c in pairwise(route))
-            / uav.speed
+        b.fly_while_driving(
+            route,
+            [ids[k] for k in chunk],
+            lambda path=path, visits=visits: b.ugv_drive(path, visits),
         )
-        short = need - (b.fuel - uav.reserve)
-        if short > 0:
-            # Charge only what this flight needs (the UGV stands by).
-            b.uav_recharge(
-                min(short * (1 + 1e-12) + 1e-9, uav.capacity - b.fuel)
-            )
-            b.ugv_wait_until(b.uav_time)
-        b.uav_wait_until(b.ugv_time)
-        b.ugv_wait_until(b.uav_time)
-        b.ugv_drive(path, visits)
-        b.uav_fly(route, [ids[k] for k in chunk])
         flights += 1
-        if b.uav_time < b.ugv_time:
-            b.uav_wait_until(b.ugv_time)
-        else:
-            b.ugv_wait_until(b.uav_time)
-        b.ugv_stop()  # the UGV stops to take the UAV on board
     return b.to_plan(
         s,
         method,

@@ -136,6 +136,30 @@ class MissionBuilder:
         self.uav_time, self.fuel = t1, fuel1
         return t1
 
+    def fly_while_driving(self, route, visits, drive) -> None:
+        """The UAV flies ``route`` while the UGV drives; both meet at its end.
+
+        Both start together where they stand. The UAV is first charged
+        lazily, by only what the flight lacks (the UGV waits). ``drive()``
+        appends the UGV's drive legs; whoever arrives first waits, and the
+        UGV stops at the meeting point to take the UAV on board.
+        """
+        need = self.uav.power * _length(route) / self.uav.speed
+        short = need - (self.fuel - self.uav.reserve)
+        if short > 0:
+            room = self.uav.capacity - self.fuel
+            self.uav_recharge(min(short * (1 + 1e-12) + 1e-9, room))
+            self.ugv_wait_until(self.uav_time)
+        self.uav_wait_until(self.ugv_time)
+        self.ugv_wait_until(self.uav_time)
+        drive()
+        self.uav_fly(route, visits)
+        if self.uav_time < self.ugv_time:
+            self.uav_wait_until(self.ugv_time)
+        else:
+            self.ugv_wait_until(self.uav_time)
+        self.ugv_stop()
+
     def uav_ride(self, t0: float, t1: float) -> None:
         """Ride on the UGV through its legs from ``t0`` to ``t1``.
 
