@@ -19,16 +19,32 @@ from __future__ import annotations
 
 import heapq
 import itertools
-import math
 
 import numpy as np
 
 from .errors import InputError
 from .ground import Ground
-from .leapfrog import build_leapfrog, split_tour
+from .leapfrog import build_leapfrog, split_tour, start_tour
 from .plan import Plan
-from .timeline import MissionBuilder
 from .vehicles import UAV, UGV
+
+
+def _search(ground, split, build, uav, ugv, shortlist):
+    """Every order ranked by ``split``; the best ``shortlist`` built and
+    timed; the shortest kept (``None`` if no order has a split)."""
+    ranked = []
+    for order in itertools.permutations(range(ground.scenario.n_points)):
+        found = split(ground, order, uav, ugv)
+        if found is not None:
+            ranked.append((found[0], order, found[1]))
+    best = None
+    for _, order, legs in heapq.nsmallest(
+        shortlist, ranked, key=lambda r: r[0]
+    ):
+        p = build(ground, order, legs, uav, ugv, "exhaustive")
+        if best is None or p.mission_time < best.mission_time:
+            best = p
+    return best
 
 
 def exhaustive_leapfrog(
@@ -42,19 +58,7 @@ def exhaustive_leapfrog(
     n = ground.scenario.n_points
     if n > 8:
         raise InputError(f"exhaustive search is for <= 8 points, got {n}")
-    ranked = []
-    for order in itertools.permutations(range(n)):
-        split = split_tour(ground, order, uav, ugv)
-        if split is not None:
-            ranked.append((split[0], order, split[1]))
-    best = None
-    for _, order, legs in heapq.nsmallest(
-        shortlist, ranked, key=lambda r: r[0]
-    ):
-        p = build_leapfrog(ground, order, legs, uav, ugv, "exhaustive")
-        if best is None or p.mission_time < best.mission_time:
-            best = p
-    return best
+    return _search(ground, split_tour, build_leapfrog, uav, ugv, shortlist)
 
 
 def split_with_spans(ground: Ground, order, uav: UAV, ugv: UGV):
@@ -121,18 +125,7 @@ def build_with_spans(
     """The timeline of :func:`split_with_spans` legs, lazy recharges."""
     s = ground.scenario
     order = list(order)
-    seq = [
-        tuple(s.depot),
-        *(tuple(map(float, s.points[p])) for p in order),
-        tuple(s.depot),
-    ]
-    sites = [0, *(int(ground.point_sites[p]) for p in order), 0]
-    b = MissionBuilder(s.depot, uav, ugv)
-    at_depot = [
-        i for i in range(s.n_points) if math.dist(s.points[i], s.depot) <= 1.0
-    ]
-    if at_depot:
-        b._ugv_visit_here(at_depot)
+    seq, sites, b = start_tour(ground, order, uav, ugv)
 
     def drive_through(way):
         spans = []
@@ -167,19 +160,9 @@ def exhaustive_with_spans(
         raise InputError(
             f"spanning exhaustive search is for <= 6 points, got {n}"
         )
-    ranked = []
-    for order in itertools.permutations(range(n)):
-        split = split_with_spans(ground, order, uav, ugv)
-        if split is not None:
-            ranked.append((split[0], order, split[1]))
-    best = None
-    for _, order, legs in heapq.nsmallest(
-        shortlist, ranked, key=lambda r: r[0]
-    ):
-        p = build_with_spans(ground, order, legs, uav, ugv)
-        if best is None or p.mission_time < best.mission_time:
-            best = p
-    return best
+    return _search(
+        ground, split_with_spans, build_with_spans, uav, ugv, shortlist
+    )
 
 
 def exhaustive(ground: Ground, uav: UAV, ugv: UGV) -> Plan | None:

@@ -135,25 +135,37 @@ def split_tour(ground: Ground, order, uav: UAV, ugv: UGV, *, keep: int = 12):
     return best[0], legs[::-1]
 
 
-def build_leapfrog(
-    ground: Ground, order, legs, uav: UAV, ugv: UGV, method: str = "leapfrog"
-) -> Plan:
-    """The timeline of a split tour, with lazy (partial) recharges."""
+def start_tour(ground: Ground, order, uav: UAV, ugv: UGV):
+    """What every split-tour builder starts from.
+
+    Returns the coordinates and sites of ``[depot, *order, depot]`` and a
+    :class:`MissionBuilder` whose UGV has already visited the points at
+    the depot.
+    """
     s = ground.scenario
-    order = list(order)
-    seq_xy = [
+    seq = [
         tuple(s.depot),
         *(tuple(map(float, s.points[p])) for p in order),
         tuple(s.depot),
     ]
     sites = [0, *(int(ground.point_sites[p]) for p in order), 0]
-    ids = [None, *order, None]
     b = MissionBuilder(s.depot, uav, ugv)
     at_depot = [
         i for i in range(s.n_points) if math.dist(s.points[i], s.depot) <= 1.0
     ]
     if at_depot:
         b._ugv_visit_here(at_depot)
+    return seq, sites, b
+
+
+def build_leapfrog(
+    ground: Ground, order, legs, uav: UAV, ugv: UGV, method: str = "leapfrog"
+) -> Plan:
+    """The timeline of a split tour, with lazy (partial) recharges."""
+    s = ground.scenario
+    order = list(order)
+    seq_xy, sites, b = start_tour(ground, order, uav, ugv)
+    ids = [None, *order, None]
     flights = 0
     for i, j in legs:
         chunk = list(range(i + 1, j))
