@@ -1,23 +1,47 @@
 """uavugv: cooperative routing of a fuel-limited UAV and a recharging UGV.
 
 The framework of Mondal et al. (minimum set cover for refuel stops, a UGV
-tour, subproblems solved as E-VRPTWs) as a library, with a plan verifier.
+tour, subproblems solved as E-VRPTWs) as a library, with a plan verifier
+and a better planner (``best``).
+
+The package is layered; each layer imports only those above it:
+
+1. :mod:`uavugv.model` (vehicles, scenarios, legs, plans and their files)
+2. :mod:`uavugv.solvers` (set cover, tours, E-VRPTW sorties, bounds)
+3. :mod:`uavugv.planners` (``plan()``, the paper's framework, ``best``)
+4. :mod:`uavugv.verify` (the plan checker; it reads only the model)
+5. :mod:`uavugv.experiments` (generators, suites, ``reproduce``) and
+   :mod:`uavugv.views` (plots, 3D, widgets; loaded only when used)
+6. :mod:`uavugv.cli`
+
+The names a user needs are re-exported here.
 """
 
 from .errors import InfeasibleError as InfeasibleError
 from .errors import InputError as InputError
-from .plan import Leg as Leg
-from .plan import Metrics as Metrics
-from .plan import Plan as Plan
-from .plan import load_plan as load_plan
-from .planner import METHODS as METHODS
-from .planner import PlannerOptions as PlannerOptions
-from .planner import plan as plan
-from .scenario import RoadNetwork as RoadNetwork
-from .scenario import Scenario as Scenario
-from .vehicles import UAV as UAV
-from .vehicles import UGV as UGV
-from .vehicles import RechargeModel as RechargeModel
+from .experiments.generate import free_scenario as free_scenario
+from .experiments.generate import road_scenario as road_scenario
+from .model.ground import Ground as Ground
+from .model.io import read_scenario as read_scenario
+from .model.io import write_scenario as write_scenario
+from .model.legs import Leg as Leg
+from .model.legs import Metrics as Metrics
+from .model.legs import Mode as Mode
+from .model.mission import Plan as Plan
+from .model.mission import load_plan as load_plan
+from .model.records import PlanInfo as PlanInfo
+from .model.scenario import RoadNetwork as RoadNetwork
+from .model.scenario import Scenario as Scenario
+from .model.vehicles import UAV as UAV
+from .model.vehicles import UGV as UGV
+from .model.vehicles import RechargeModel as RechargeModel
+from .planners.api import METHODS as METHODS
+from .planners.api import plan as plan
+from .planners.options import CoverOptions as CoverOptions
+from .planners.options import LeapfrogOptions as LeapfrogOptions
+from .planners.options import PlannerOptions as PlannerOptions
+from .planners.options import SortieOptions as SortieOptions
+from .planners.options import TourOptions as TourOptions
 from .verify import Report as Report
 from .verify import verify as verify
 

@@ -11,12 +11,14 @@ import sys
 from pathlib import Path
 
 from .errors import InfeasibleError, InputError
-from .generate import FREE_PRESETS, free_scenario, road_scenario
-from .io import read_scenario, write_scenario
-from .plan import Plan, read_json
-from .planner import METHODS, PlannerOptions, plan
-from .scenario import Scenario
-from .vehicles import UAV, UGV, RechargeModel
+from .experiments.generate import FREE_PRESETS, free_scenario, road_scenario
+from .model.files import read_json
+from .model.io import read_scenario, write_scenario
+from .model.mission import Plan
+from .model.scenario import Scenario
+from .model.vehicles import UAV, UGV, RechargeModel
+from .planners.api import METHODS, plan
+from .planners.options import PlannerOptions
 from .verify import verify
 
 
@@ -112,15 +114,15 @@ def _table(rows, baseline: Plan | None) -> str:
         lines.append(
             f"{p.method:<14}{m.mission_time / 60:>12.1f}"
             f"{m.total_energy / 1e6:>11.2f}{len(p.stops):>7}"
-            f"{m.flights:>9}{vs:>18}{p.info.get('compute_time', 0):>11.1f}"
+            f"{m.flights:>9}{vs:>18}{p.info.compute_time or 0:>11.1f}"
         )
     return "\n".join(lines)
 
 
 def _bound_line(p: Plan) -> str:
     """The lower bound on any mission and how far this plan is from it."""
-    bound = p.info.get("lower_bound", {}).get("bound", 0.0)
-    gap = p.info.get("gap", 0.0)
+    bound = p.info.lower_bound.bound if p.info.lower_bound else 0.0
+    gap = p.info.gap or 0.0
     return (
         f"lower bound on any mission: {bound / 60:.1f} min (gap "
         f"{100 * gap:.0f} %: no plan can be shorter than "
@@ -143,7 +145,7 @@ def _write_views(result: Plan, html: str | None, png: str | None) -> None:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
-        from .plotting import plot_mission
+        from .views.plotting import plot_mission
 
         Path(png).parent.mkdir(parents=True, exist_ok=True)
         fig, ax = plt.subplots(figsize=(8, 8))
@@ -152,7 +154,7 @@ def _write_views(result: Plan, html: str | None, png: str | None) -> None:
         plt.close(fig)
         print(f"2D mission figure written to {png}")
     if html:
-        from .scene3d import export_html
+        from .views.scene3d import export_html
 
         export_html(result, html)
         print(f"3D view written to {html}")
@@ -161,9 +163,7 @@ def _write_views(result: Plan, html: str | None, png: str | None) -> None:
 def cmd_plan(args) -> int:
     uav, ugv = _vehicles(args)
     scenario = _scenario(args, uav)
-    options = PlannerOptions(
-        time_limit=args.time_limit, allow_ride=not args.no_ride
-    )
+    options = _options(args)
     result = plan(scenario, args.method, uav=uav, ugv=ugv, options=options)
     report = verify(result)
     baseline = (
@@ -234,7 +234,7 @@ def cmd_demo(args) -> int:
 
 
 def cmd_suites(args) -> int:
-    from .suites import write_suites
+    from .experiments.suites import write_suites
 
     files = write_suites(args.out, count=args.count)
     print(f"{len(files)} scenario files written under {args.out}")
@@ -245,8 +245,8 @@ def cmd_reproduce(args) -> int:
     import matplotlib
 
     matplotlib.use("Agg")
-    from .reproduce import default_suites, reproduce
-    from .suites import SCALES
+    from .experiments.reproduce import default_suites, reproduce
+    from .experiments.suites import SCALES
 
     rows = reproduce(
         suites=args.suites or default_suites(),
@@ -272,44 +272,61 @@ def cmd_reproduce(args) -> int:
     return 1 if bad else 0
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(
-        prog="uavugv",
-        description="Plan cooperative UAV-UGV missions (Mondal et al.'s "
-        "MSC / E-VRPTW framework) and verify plans.",
+def _options(args) -> PlannerOptions:
+    """The planner options: the ``--config`` file, then the flags given."""
+    options = (
+        PlannerOptions.from_file(args.config)
+        if args.config
+        else PlannerOptions()
     )
-    sub = parser.add_subparsers(
-        dest="command", required=True, parser_class=_Parser
+    changes = {}
+    if args.time_limit is not None:
+        changes["time_limit"] = args.time_limit
+    if args.no_ride:
+        changes["allow_ride"] = False
+    return options.with_overrides(**changes)
+
+
+def _seed(p, help="seed of a generated scenario (default 0)") -> None:
+    p.add_argument("--seed", type=int, default=0, help=help)
+
+
+def _road(p, help) -> None:
+    p.add_argument("--road", choices=("A", "B"), help=help)
+
+
+def _time_limit(p, default: float | None, help: str) -> None:
+    p.add_argument(
+        "--time-limit",
+        type=_positive(float),
+        default=default,
+        metavar="S",
+        help=help,
     )
 
+
+def _plan_parser(sub) -> None:
     p = sub.add_parser("plan", help="plan a mission for a scenario")
     p.add_argument(
         "scenario",
         help="a scenario file, or small, medium or large for a generated one",
     )
-    p.add_argument(
-        "--seed",
-        type=int,
-        default=0,
-        help="seed of a generated scenario (default 0)",
-    )
-    p.add_argument(
-        "--road",
-        choices=("A", "B"),
-        help="generate a road scenario of this type instead",
-    )
+    _seed(p)
+    _road(p, "generate a road scenario of this type instead")
     p.add_argument(
         "--method",
         choices=METHODS,
         default="best",
         help="planning method (default best)",
     )
+    _time_limit(
+        p, None, "planning budget, s (default 120, or the --config file's)"
+    )
     p.add_argument(
-        "--time-limit",
-        type=_positive(float),
-        default=120.0,
-        metavar="S",
-        help="planning budget, s (default 120)",
+        "--config",
+        metavar="PLANNER.toml",
+        help="planner options from a TOML file (budgets, solver limits, "
+        "search parameters); flags given override it",
     )
     p.add_argument(
         "--no-ride",
@@ -328,6 +345,8 @@ def build_parser() -> argparse.ArgumentParser:
     _vehicle_args(p)
     p.set_defaults(run=cmd_plan)
 
+
+def _generate_parser(sub) -> None:
     g = sub.add_parser("generate", help="write a generated scenario")
     g.add_argument(
         "scale", nargs="?", default="small", choices=sorted(FREE_PRESETS)
@@ -340,28 +359,13 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument(
         "--points", type=_positive(int), help="number of points (free terrain)"
     )
-    g.add_argument(
-        "--road", choices=("A", "B"), help="a road scenario of this type"
-    )
-    g.add_argument("--seed", type=int, default=0)
+    _road(g, "a road scenario of this type")
+    _seed(g, "random seed (default 0)")
     g.add_argument("--out", required=True, metavar="SCENARIO.json")
     g.set_defaults(run=cmd_generate)
 
-    v = sub.add_parser("verify", help="check plan files against MODEL.md")
-    v.add_argument("plans", nargs="+", metavar="PLAN.json")
-    v.set_defaults(run=cmd_verify)
 
-    d = sub.add_parser(
-        "demo",
-        help="the main job: plan a generated medium "
-        "scenario with every method and write the plans",
-    )
-    d.add_argument("--out", default="demo-out", metavar="DIR")
-    d.add_argument("--seed", type=int, default=0)
-    d.add_argument(
-        "--time-limit", type=_positive(float), default=120.0, metavar="S"
-    )
-    d.set_defaults(run=cmd_demo)
+def _reproduce_parser(sub) -> None:
     r = sub.add_parser(
         "reproduce",
         help="plan the benchmark suites with "
@@ -371,7 +375,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--suites",
         nargs="+",
         choices=("free", "road", "peer"),
-        help="default: free road, and peer where ../shared is",
+        help="default: free road, and peer where the authors' scenarios "
+        "are found",
     )
     r.add_argument("--scales", nargs="+", choices=("small", "medium", "large"))
     r.add_argument(
@@ -411,15 +416,37 @@ def build_parser() -> argparse.ArgumentParser:
         default="results",
         help="base name of the CSV and Markdown files",
     )
-    r.add_argument(
-        "--time-limit",
-        type=_positive(float),
-        default=120.0,
-        metavar="S",
-        help="budget per plan, s (default 120)",
-    )
+    _time_limit(r, 120.0, "budget per plan, s (default 120)")
     r.set_defaults(run=cmd_reproduce)
 
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``uavugv`` argument parser, one sub-command per job."""
+    parser = _Parser(
+        prog="uavugv",
+        description="Plan cooperative UAV-UGV missions (Mondal et al.'s "
+        "MSC / E-VRPTW framework) and verify plans.",
+    )
+    sub = parser.add_subparsers(
+        dest="command", required=True, parser_class=_Parser
+    )
+    _plan_parser(sub)
+    _generate_parser(sub)
+    v = sub.add_parser(
+        "verify", help="check plan files against every rule of a mission"
+    )
+    v.add_argument("plans", nargs="+", metavar="PLAN.json")
+    v.set_defaults(run=cmd_verify)
+    d = sub.add_parser(
+        "demo",
+        help="the main job: plan a generated medium "
+        "scenario with every method and write the plans",
+    )
+    d.add_argument("--out", default="demo-out", metavar="DIR")
+    _seed(d)
+    _time_limit(d, 120.0, "planning budget per method, s (default 120)")
+    d.set_defaults(run=cmd_demo)
+    _reproduce_parser(sub)
     w = sub.add_parser(
         "suites",
         help="write the generated benchmark "

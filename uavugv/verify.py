@@ -1,29 +1,39 @@
-"""The plan checker: every rule of MODEL.md, from the plan file alone.
+"""The plan checker: every rule of a feasible mission, from the plan file
+alone.
 
 ``verify(data)`` takes the contents of a ``uavugv-plan/1`` file (a dict, or
-a :class:`~uavugv.plan.Plan`) and returns a :class:`Report` naming each
-violation. It shares no code with the planners beyond the metric formulas,
-so a planner bug shows up here rather than being repeated.
+a :class:`~uavugv.model.mission.Plan`) and returns a :class:`Report`
+naming each violation. It works in two steps: :func:`parse` reads the file
+into a :class:`PlanRecord` (or says why it cannot), then each rule of
+:data:`RULES` (a plain function ``rule(record) -> list[str]``) checks one
+thing and returns its violations. It shares no code with the planners
+beyond the metric formulas and the leg type, so a planner bug shows up here
+rather than being repeated.
+
+May import: :mod:`uavugv.model` and :mod:`uavugv.errors` only.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import pairwise
 
-from .plan import FORMAT, Leg, Metrics, Plan, compute_metrics
+from .model.geometry import polyline_length
+from .model.legs import UAV_MODES, UGV_MODES, Leg, Metrics, Mode
+from .model.legs import compute_metrics as _metrics
+from .model.mission import FORMAT, Plan
 
 #: Tolerances: positions (m), times (s, plus a relative part), energy (J).
 POS_TOL = 1e-3
 TIME_TOL = 1e-6
 REL_TOL = 1e-9
 ENERGY_TOL = 1e-3
-#: A visit must lie within this distance of a path vertex (MODEL.md).
+#: A visit must lie within this distance of a path vertex ("within 1 m").
 VISIT_TOL = 1.0
 
-UAV_MODES = ("fly", "ride", "recharge", "wait")
-UGV_MODES = ("drive", "wait")
+Point = tuple[float, float]
 
 
 @dataclass(frozen=True)
@@ -56,6 +66,66 @@ class Report:
         return "\n".join([head, *(f"  - {v}" for v in self.violations)])
 
 
+@dataclass(frozen=True)
+class PlanRecord:
+    """A plan file as the verifier reads it: plain numbers and legs.
+
+    Attributes
+    ----------
+    depot, points
+        Where the mission starts and ends; the points to visit, m.
+    speed_a, power_a, capacity, reserve
+        The UAV: m/s, W, J, J.
+    recharge
+        The file's recharge object (``model`` and ``power`` or ``time``).
+    speed_g, power_g, idle_power
+        The UGV: m/s, W, W.
+    uav_legs, ugv_legs
+        The two timelines.
+    road_nodes, road_edges
+        The road network (empty on free terrain); edges in both directions.
+    claimed
+        The file's ``metrics`` object.
+    """
+
+    depot: Point
+    points: tuple[Point, ...]
+    speed_a: float
+    power_a: float
+    capacity: float
+    reserve: float
+    recharge: dict
+    speed_g: float
+    power_g: float
+    idle_power: float
+    uav_legs: tuple[Leg, ...]
+    ugv_legs: tuple[Leg, ...]
+    road_nodes: tuple[Point, ...]
+    road_edges: frozenset[tuple[int, int]]
+    claimed: dict
+
+    @property
+    def has_road(self) -> bool:
+        return bool(self.road_nodes)
+
+    def node_at(self, p) -> int | None:
+        """The road node at ``p``, if any."""
+        for k, q in enumerate(self.road_nodes):
+            if _close(p, q):
+                return k
+        return None
+
+    def metrics(self) -> Metrics:
+        """The metrics the legs give."""
+        return _metrics(
+            self.uav_legs,
+            self.ugv_legs,
+            self.power_a,
+            self.power_g,
+            self.idle_power,
+        )
+
+
 def _close(a, b, tol=POS_TOL) -> bool:
     return math.hypot(a[0] - b[0], a[1] - b[1]) <= tol
 
@@ -64,209 +134,202 @@ def _tclose(a: float, b: float) -> bool:
     return abs(a - b) <= TIME_TOL + REL_TOL * max(abs(a), abs(b))
 
 
-def _length(path) -> float:
-    return sum(math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in pairwise(path))
-
-
 def _finite(*values) -> bool:
     return all(
         isinstance(v, (int, float)) and math.isfinite(v) for v in values
     )
 
 
-def verify(data) -> Report:
-    """Check a plan against every rule of MODEL.md.
-
-    Parameters
-    ----------
-    data
-        The parsed JSON of a plan file, or a :class:`Plan`. Malformed
-        contents give a report naming the problem, never an exception.
-    """
-    try:
-        return _verify(data)
-    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as e:
-        return Report((f"unreadable plan: {type(e).__name__} {e}",), None)
+def _pair(p) -> Point:
+    x, y = p
+    return (float(x), float(y))
 
 
-def _verify(data) -> Report:
+def parse(data) -> PlanRecord | str:
+    """Read a plan file's contents into a :class:`PlanRecord`, or return
+    one line saying why it cannot be read."""
     if isinstance(data, Plan):
         data = data.to_dict()
-    bad: list[str] = []
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         fmt = data.get("format") if isinstance(data, dict) else None
-        return Report((f"format is {fmt!r}, not {FORMAT!r}",), None)
+        return f"format is {fmt!r}, not {FORMAT!r}"
     try:
-        depot = tuple(map(float, data["depot"]))
-        points = [tuple(map(float, p)) for p in data["points"]]
         u, g = data["uav"], data["ugv"]
-        speed_a, power_a = float(u["speed"]), float(u["power"])
-        capacity, reserve = float(u["capacity"]), float(u.get("reserve", 0))
-        recharge = u["recharge"]
-        speed_g, power_g = float(g["speed"]), float(g["power"])
-        idle = float(g.get("idle_power", 0.0))
-        uav = [Leg.from_dict(x) for x in data["uav_legs"]]
-        ugv = [Leg.from_dict(x) for x in data["ugv_legs"]]
-        road = data.get("road")
+        road = data.get("road") or {}
+        edges = set()
+        for i, j in road.get("edges", []):
+            edges.update({(int(i), int(j)), (int(j), int(i))})
+        return PlanRecord(
+            depot=_pair(data["depot"]),
+            points=tuple(_pair(p) for p in data["points"]),
+            speed_a=float(u["speed"]),
+            power_a=float(u["power"]),
+            capacity=float(u["capacity"]),
+            reserve=float(u.get("reserve", 0)),
+            recharge=dict(u["recharge"]),
+            speed_g=float(g["speed"]),
+            power_g=float(g["power"]),
+            idle_power=float(g.get("idle_power", 0.0)),
+            uav_legs=tuple(Leg.from_dict(x) for x in data["uav_legs"]),
+            ugv_legs=tuple(Leg.from_dict(x) for x in data["ugv_legs"]),
+            road_nodes=tuple(_pair(p) for p in road.get("nodes", [])),
+            road_edges=frozenset(edges),
+            claimed=dict(data.get("metrics") or {}),
+        )
     except (KeyError, TypeError, ValueError) as exc:
-        return Report((f"unreadable plan: {type(exc).__name__} {exc}",), None)
-    if not _finite(*depot, speed_a, power_a, capacity, reserve, speed_g):
+        return f"unreadable plan: {type(exc).__name__} {exc}"
+
+
+# Rules --------------------------------------------------------------------
+# Each takes a PlanRecord and returns the violations it finds.
+
+
+def vehicles_rule(r: PlanRecord) -> list[str]:
+    """Vehicle parameters are finite and positive; a known recharge model."""
+    bad = []
+    if not _finite(
+        *r.depot, r.speed_a, r.power_a, r.capacity, r.reserve, r.speed_g
+    ):
         bad.append("depot or vehicle parameters are not finite numbers")
-    if not (speed_a > 0 and speed_g > 0 and capacity > 0 and power_a > 0):
+    if not (
+        r.speed_a > 0 and r.speed_g > 0 and r.capacity > 0 and r.power_a > 0
+    ):
         bad.append("speeds, UAV power and capacity must be positive")
-    if recharge.get("model") not in ("rate", "constant"):
-        bad.append(f"unknown recharge model {recharge.get('model')!r}")
-    if not uav or not ugv:
-        bad.append("both vehicles need at least one leg")
-        return Report(tuple(bad), None)
+    if r.recharge.get("model") not in ("rate", "constant"):
+        bad.append(f"unknown recharge model {r.recharge.get('model')!r}")
+    return bad
 
-    edges = set()
-    nodes: list = []
-    if road:
-        nodes = [tuple(map(float, p)) for p in road["nodes"]]
-        for i, j in road["edges"]:
-            edges.add((int(i), int(j)))
-            edges.add((int(j), int(i)))
 
-    def node_at(p):
-        for k, q in enumerate(nodes):
-            if _close(p, q):
-                return k
-        return None
-
-    def check_timeline(name, legs, modes):
-        for k, leg in enumerate(legs):
-            where = f"{name}[{k}]"
-            if leg.mode not in modes:
-                bad.append(f"{where}: mode {leg.mode!r} is not one of {modes}")
-            if not _finite(leg.t0, leg.t1) or leg.t1 < leg.t0 - TIME_TOL:
+def _timeline(r: PlanRecord, name: str, legs, modes) -> list[str]:
+    """One vehicle's timeline: modes, contiguity, start and end."""
+    bad = []
+    for k, leg in enumerate(legs):
+        where = f"{name}[{k}]"
+        if leg.mode not in modes:
+            shown = tuple(str(m) for m in modes)
+            bad.append(f"{where}: mode {leg.mode!r} is not one of {shown}")
+        if not _finite(leg.t0, leg.t1) or leg.t1 < leg.t0 - TIME_TOL:
+            bad.append(f"{where}: ends ({leg.t1}) before it starts ({leg.t0})")
+        if not leg.path or not all(_finite(*p) for p in leg.path):
+            bad.append(f"{where}: empty or non-finite path")
+            continue
+        if k == 0:
+            if not _tclose(leg.t0, 0.0):
+                bad.append(f"{where}: starts at t = {leg.t0}, not 0")
+            if not _close(leg.start, r.depot):
                 bad.append(
-                    f"{where}: ends ({leg.t1}) before it starts ({leg.t0})"
+                    f"{where}: starts at {list(leg.start)}, not at the depot"
                 )
-            if not leg.path or not all(_finite(*p) for p in leg.path):
-                bad.append(f"{where}: empty or non-finite path")
-                continue
-            if k == 0:
-                if not _tclose(leg.t0, 0.0):
-                    bad.append(f"{where}: starts at t = {leg.t0}, not 0")
-                if not _close(leg.start, depot):
-                    bad.append(
-                        f"{where}: starts at {list(leg.start)}, not "
-                        "at the depot"
-                    )
-            else:
-                prev = legs[k - 1]
-                if not _tclose(leg.t0, prev.t1):
-                    bad.append(
-                        f"{where}: starts at t = {leg.t0:.6f} but the leg "
-                        f"before ends at {prev.t1:.6f} (a gap or overlap)"
-                    )
-                if prev.path and not _close(leg.start, prev.end):
-                    bad.append(
-                        f"{where}: starts at {list(leg.start)} but the leg "
-                        f"before ends at {list(prev.end)} (a teleport)"
-                    )
-            if leg.mode in ("wait", "recharge") and len(leg.path) != 1:
-                bad.append(f"{where}: a stationary leg needs a one-point path")
+        else:
+            prev = legs[k - 1]
+            if not _tclose(leg.t0, prev.t1):
+                bad.append(
+                    f"{where}: starts at t = {leg.t0:.6f} but the leg "
+                    f"before ends at {prev.t1:.6f} (a gap or overlap)"
+                )
+            if prev.path and not _close(leg.start, prev.end):
+                bad.append(
+                    f"{where}: starts at {list(leg.start)} but the leg "
+                    f"before ends at {list(prev.end)} (a teleport)"
+                )
+        if leg.mode in (Mode.WAIT, Mode.RECHARGE) and len(leg.path) != 1:
+            bad.append(f"{where}: a stationary leg needs a one-point path")
+    if legs and legs[-1].path and not _close(legs[-1].end, r.depot):
+        bad.append(
+            f"{name}: the last leg ends at {list(legs[-1].end)}, "
+            "not at the depot"
+        )
+    return bad
+
+
+def timelines_rule(r: PlanRecord) -> list[str]:
+    """Both timelines are contiguous from t = 0 at the depot back to it,
+    with each vehicle's own modes."""
+    if not r.uav_legs or not r.ugv_legs:
+        return ["both vehicles need at least one leg"]
+    return [
+        *_timeline(r, "uav_legs", r.uav_legs, UAV_MODES),
+        *_timeline(r, "ugv_legs", r.ugv_legs, UGV_MODES),
+    ]
+
+
+def visits_rule(r: PlanRecord) -> list[str]:
+    """Every visit names a point on its leg's path; every point is
+    visited."""
+    bad = []
+    for name, legs in (("uav_legs", r.uav_legs), ("ugv_legs", r.ugv_legs)):
+        for k, leg in enumerate(legs):
             for i in leg.visits:
-                if not 0 <= i < len(points):
-                    bad.append(f"{where}: visits unknown point {i}")
+                if not 0 <= i < len(r.points):
+                    bad.append(f"{name}[{k}]: visits unknown point {i}")
                 elif not any(
-                    _close(points[i], p, VISIT_TOL) for p in leg.path
+                    _close(r.points[i], p, VISIT_TOL) for p in leg.path
                 ):
                     bad.append(
-                        f"{where}: visits point {i}, which is not on its path"
+                        f"{name}[{k}]: visits point {i}, which is not on "
+                        "its path"
                     )
-        if legs and legs[-1].path and not _close(legs[-1].end, depot):
-            bad.append(
-                f"{name}: the last leg ends at {list(legs[-1].end)}, "
-                "not at the depot"
-            )
+    visited = {i for leg in (*r.uav_legs, *r.ugv_legs) for i in leg.visits}
+    missing = [i for i in range(len(r.points)) if i not in visited]
+    if missing:
+        head = ", ".join(map(str, missing[:10]))
+        more = f" and {len(missing) - 10} more" if len(missing) > 10 else ""
+        bad.append(f"points never visited: {head}{more}")
+    return bad
 
-    check_timeline("uav_legs", uav, UAV_MODES)
-    check_timeline("ugv_legs", ugv, UGV_MODES)
 
-    # The UGV: speed, roads.
-    for k, leg in enumerate(ugv):
+def drives_rule(r: PlanRecord) -> list[str]:
+    """The UGV drives at its speed, on a road network along its edges."""
+    bad = []
+    for k, leg in enumerate(r.ugv_legs):
+        if leg.mode != Mode.DRIVE:
+            continue
         where = f"ugv_legs[{k}]"
-        if leg.mode == "drive":
-            expected = _length(leg.path) / speed_g
-            if not _tclose(leg.duration, expected):
-                bad.append(
-                    f"{where}: drives {_length(leg.path):.1f} m in "
-                    f"{leg.duration:.3f} s, not at {speed_g} m/s "
-                    f"({expected:.3f} s)"
-                )
-            if road:
-                ks = [node_at(p) for p in leg.path]
-                if None in ks:
-                    p = leg.path[ks.index(None)]
-                    bad.append(
-                        f"{where}: drives through {list(p)}, which is "
-                        "no road node"
-                    )
-                else:
-                    for a, b in pairwise(ks):
-                        if a != b and (a, b) not in edges:
-                            bad.append(
-                                f"{where}: drives from road node {a} "
-                                f"to {b}, which no edge joins"
-                            )
+        length = polyline_length(leg.path)
+        expected = length / r.speed_g
+        if not _tclose(leg.duration, expected):
+            bad.append(
+                f"{where}: drives {length:.1f} m in {leg.duration:.3f} s, "
+                f"not at {r.speed_g} m/s ({expected:.3f} s)"
+            )
+        if r.has_road:
+            bad += _on_road(r, where, leg)
+    return bad
 
-    def ugv_still_at(place, t0, t1) -> bool:
-        """The UGV stands at ``place`` during all of [t0, t1]."""
-        covered = False
-        for leg in ugv:
-            if leg.t1 <= t0 + TIME_TOL or leg.t0 >= t1 - TIME_TOL:
-                continue
-            if leg.mode != "wait" or not _close(leg.start, place):
-                return False
-            covered = True
-        return covered or t1 - t0 <= TIME_TOL
 
-    def ugv_waits_at_some_time(place) -> bool:
-        return any(
-            leg.mode == "wait" and _close(leg.start, place) for leg in ugv
-        )
+def _on_road(r: PlanRecord, where: str, leg: Leg) -> list[str]:
+    ks = [r.node_at(p) for p in leg.path]
+    if None in ks:
+        p = leg.path[ks.index(None)]
+        return [f"{where}: drives through {list(p)}, which is no road node"]
+    return [
+        f"{where}: drives from road node {a} to {b}, which no edge joins"
+        for a, b in pairwise(ks)
+        if a != b and (a, b) not in r.road_edges
+    ]
 
-    def ride_matches(leg) -> bool:
-        start = next(
-            (j for j, g_ in enumerate(ugv) if _tclose(g_.t0, leg.t0)), None
-        )
-        if start is None:
-            return False
-        path: list = []
-        j = start
-        while j < len(ugv):
-            gl = ugv[j]
-            seg = list(gl.path)
-            if path and _close(path[-1], seg[0]):
-                seg = seg[1:]
-            path.extend(seg)
-            if _tclose(gl.t1, leg.t1):
-                break
-            if gl.t1 > leg.t1 + TIME_TOL:
-                return False
-            j += 1
-        else:
-            return False
-        ride = list(leg.path)
-        return len(ride) == len(path) and all(
-            _close(a, b) for a, b in zip(ride, path)
-        )
 
-    # The UAV: fuel, speed, where it may stand.
-    rate = recharge.get("model") == "rate"
+def _fuelled(r: PlanRecord):
+    """(index, leg) of the UAV legs with finite fuel figures."""
+    for k, leg in enumerate(r.uav_legs):
+        if leg.fuel0 is not None and _finite(leg.fuel0, leg.fuel1):
+            yield k, leg
+
+
+def fuel_rule(r: PlanRecord) -> list[str]:
+    """The UAV starts full, its fuel is continuous between legs and stays
+    between the reserve and the capacity."""
+    bad = []
     fuel_prev = None
-    for k, leg in enumerate(uav):
+    for k, leg in enumerate(r.uav_legs):
         where = f"uav_legs[{k}]"
         if leg.fuel0 is None or not _finite(leg.fuel0, leg.fuel1):
             bad.append(f"{where}: fuel0 and fuel1 are required numbers")
             continue
-        if k == 0 and abs(leg.fuel0 - capacity) > ENERGY_TOL:
+        if k == 0 and abs(leg.fuel0 - r.capacity) > ENERGY_TOL:
             bad.append(
                 f"{where}: the UAV starts with {leg.fuel0:.1f} J, not "
-                f"full ({capacity:.1f} J)"
+                f"full ({r.capacity:.1f} J)"
             )
         if fuel_prev is not None and abs(leg.fuel0 - fuel_prev) > ENERGY_TOL:
             bad.append(
@@ -275,100 +338,214 @@ def _verify(data) -> Report:
             )
         fuel_prev = leg.fuel1
         for f in (leg.fuel0, leg.fuel1):
-            if f < reserve - ENERGY_TOL:
+            if f < r.reserve - ENERGY_TOL:
                 bad.append(
                     f"{where}: fuel {f:.1f} J is below the reserve "
-                    f"({reserve:.1f} J)"
+                    f"({r.reserve:.1f} J)"
                 )
                 break
-            if f > capacity + ENERGY_TOL:
+            if f > r.capacity + ENERGY_TOL:
                 bad.append(
                     f"{where}: fuel {f:.1f} J is above the capacity "
-                    f"({capacity:.1f} J)"
+                    f"({r.capacity:.1f} J)"
                 )
                 break
-        if leg.mode == "fly":
-            expected = _length(leg.path) / speed_a
-            if not _tclose(leg.duration, expected):
-                bad.append(
-                    f"{where}: flies {_length(leg.path):.1f} m in "
-                    f"{leg.duration:.3f} s, not at {speed_a} m/s "
-                    f"({expected:.3f} s)"
-                )
-            used = power_a * leg.duration
-            if abs(leg.fuel0 - leg.fuel1 - used) > ENERGY_TOL + 1e-9 * used:
-                bad.append(
-                    f"{where}: fuel falls by {leg.fuel0 - leg.fuel1:.1f} J "
-                    f"but flying {leg.duration:.1f} s at {power_a:.2f} W "
-                    f"uses {used:.1f} J"
-                )
-        elif leg.mode == "ride":
-            if abs(leg.fuel1 - leg.fuel0) > ENERGY_TOL:
-                bad.append(f"{where}: fuel changes during a ride")
-            if not ride_matches(leg):
-                bad.append(
-                    f"{where}: the ride does not follow the UGV (its path "
-                    "and times must be those of consecutive UGV legs)"
-                )
-        elif leg.mode == "recharge":
-            place = leg.start
-            if not (
-                _close(place, depot) or ugv_still_at(place, leg.t0, leg.t1)
-            ):
-                bad.append(
-                    f"{where}: recharges at {list(place)} from "
-                    f"t = {leg.t0:.1f} s to {leg.t1:.1f} s with no UGV "
-                    "standing there"
-                )
-            gain = leg.fuel1 - leg.fuel0
-            if gain < -ENERGY_TOL:
-                bad.append(f"{where}: fuel falls while recharging")
-            if rate:
-                most = float(recharge["power"]) * leg.duration
-                if gain > most + ENERGY_TOL + 1e-9 * most:
-                    bad.append(
-                        f"{where}: puts back {gain:.1f} J in "
-                        f"{leg.duration:.1f} s, faster than "
-                        f"{recharge['power']} W"
-                    )
-            elif leg.duration < float(recharge["time"]) - TIME_TOL:
-                bad.append(
-                    f"{where}: a recharge takes {recharge['time']} s, "
-                    f"this one {leg.duration:.1f} s"
-                )
-        elif leg.mode == "wait":
-            if abs(leg.fuel1 - leg.fuel0) > ENERGY_TOL:
-                bad.append(f"{where}: fuel changes while waiting")
-            place = leg.start
-            if not (
-                _close(place, depot)
-                or ugv_waits_at_some_time(place)
-                or ugv_still_at(place, leg.t0, leg.t1)
-            ):
-                bad.append(
-                    f"{where}: waits at {list(place)}, which is neither the "
-                    "depot nor a refuel stop (the UAV cannot hover-wait)"
-                )
+    return bad
 
-    visited = {i for leg in (*uav, *ugv) for i in leg.visits}
-    missing = [i for i in range(len(points)) if i not in visited]
-    if missing:
-        head = ", ".join(map(str, missing[:10]))
-        more = f" and {len(missing) - 10} more" if len(missing) > 10 else ""
-        bad.append(f"points never visited: {head}{more}")
 
-    metrics = compute_metrics(uav, ugv, power_a, power_g, idle)
-    claimed = data.get("metrics") or {}
-    for key in ("mission_time", "uav_energy", "ugv_energy", "total_energy"):
-        if key not in claimed:
-            bad.append(f"metrics.{key} is missing")
+def flights_rule(r: PlanRecord) -> list[str]:
+    """Flights are straight at the UAV's speed and burn its power."""
+    bad = []
+    for k, leg in _fuelled(r):
+        if leg.mode != Mode.FLY:
             continue
-        mine = getattr(metrics, key)
-        if not _finite(claimed[key]) or abs(claimed[key] - mine) > (
-            1e-6 * max(1.0, abs(mine))
+        where = f"uav_legs[{k}]"
+        length = polyline_length(leg.path)
+        expected = length / r.speed_a
+        if not _tclose(leg.duration, expected):
+            bad.append(
+                f"{where}: flies {length:.1f} m in {leg.duration:.3f} s, "
+                f"not at {r.speed_a} m/s ({expected:.3f} s)"
+            )
+        used = r.power_a * leg.duration
+        if abs(leg.fuel0 - leg.fuel1 - used) > ENERGY_TOL + 1e-9 * used:
+            bad.append(
+                f"{where}: fuel falls by {leg.fuel0 - leg.fuel1:.1f} J "
+                f"but flying {leg.duration:.1f} s at {r.power_a:.2f} W "
+                f"uses {used:.1f} J"
+            )
+    return bad
+
+
+def _ride_matches(r: PlanRecord, leg: Leg) -> bool:
+    """The ride's path and times are those of consecutive UGV legs."""
+    ugv = r.ugv_legs
+    start = next(
+        (j for j, g in enumerate(ugv) if _tclose(g.t0, leg.t0)), None
+    )
+    if start is None:
+        return False
+    path: list = []
+    for g in ugv[start:]:
+        seg = list(g.path)
+        if path and _close(path[-1], seg[0]):
+            seg = seg[1:]
+        path.extend(seg)
+        if _tclose(g.t1, leg.t1):
+            break
+        if g.t1 > leg.t1 + TIME_TOL:
+            return False
+    else:
+        return False
+    ride = list(leg.path)
+    return len(ride) == len(path) and all(
+        _close(a, b) for a, b in zip(ride, path)
+    )
+
+
+def rides_rule(r: PlanRecord) -> list[str]:
+    """A ride uses no fuel and follows the UGV exactly."""
+    bad = []
+    for k, leg in _fuelled(r):
+        if leg.mode != Mode.RIDE:
+            continue
+        where = f"uav_legs[{k}]"
+        if abs(leg.fuel1 - leg.fuel0) > ENERGY_TOL:
+            bad.append(f"{where}: fuel changes during a ride")
+        if not _ride_matches(r, leg):
+            bad.append(
+                f"{where}: the ride does not follow the UGV (its path "
+                "and times must be those of consecutive UGV legs)"
+            )
+    return bad
+
+
+def _ugv_still_at(r: PlanRecord, place, t0, t1) -> bool:
+    """The UGV stands at ``place`` during all of [t0, t1]."""
+    covered = False
+    for leg in r.ugv_legs:
+        if leg.t1 <= t0 + TIME_TOL or leg.t0 >= t1 - TIME_TOL:
+            continue
+        if leg.mode != Mode.WAIT or not _close(leg.start, place):
+            return False
+        covered = True
+    return covered or t1 - t0 <= TIME_TOL
+
+
+def recharges_rule(r: PlanRecord) -> list[str]:
+    """Recharges happen at the depot or on a standing UGV, no faster than
+    the recharge model allows."""
+    bad = []
+    rate = r.recharge.get("model") == "rate"
+    for k, leg in _fuelled(r):
+        if leg.mode != Mode.RECHARGE:
+            continue
+        where = f"uav_legs[{k}]"
+        place = leg.start
+        if not (
+            _close(place, r.depot)
+            or _ugv_still_at(r, place, leg.t0, leg.t1)
         ):
             bad.append(
-                f"metrics.{key} is {claimed[key]!r} but the legs "
-                f"give {mine:.6g}"
+                f"{where}: recharges at {list(place)} from "
+                f"t = {leg.t0:.1f} s to {leg.t1:.1f} s with no UGV "
+                "standing there"
             )
-    return Report(tuple(bad), metrics)
+        gain = leg.fuel1 - leg.fuel0
+        if gain < -ENERGY_TOL:
+            bad.append(f"{where}: fuel falls while recharging")
+        if rate:
+            power = r.recharge["power"]
+            most = float(power) * leg.duration
+            if gain > most + ENERGY_TOL + 1e-9 * most:
+                bad.append(
+                    f"{where}: puts back {gain:.1f} J in "
+                    f"{leg.duration:.1f} s, faster than {power} W"
+                )
+        elif leg.duration < float(r.recharge["time"]) - TIME_TOL:
+            bad.append(
+                f"{where}: a recharge takes {r.recharge['time']} s, "
+                f"this one {leg.duration:.1f} s"
+            )
+    return bad
+
+
+def waits_rule(r: PlanRecord) -> list[str]:
+    """The UAV waits landed: at the depot or where the UGV stops."""
+    bad = []
+    stands = [leg.start for leg in r.ugv_legs if leg.mode == Mode.WAIT]
+    for k, leg in _fuelled(r):
+        if leg.mode != Mode.WAIT:
+            continue
+        where = f"uav_legs[{k}]"
+        if abs(leg.fuel1 - leg.fuel0) > ENERGY_TOL:
+            bad.append(f"{where}: fuel changes while waiting")
+        place = leg.start
+        if not (
+            _close(place, r.depot)
+            or any(_close(place, q) for q in stands)
+            or _ugv_still_at(r, place, leg.t0, leg.t1)
+        ):
+            bad.append(
+                f"{where}: waits at {list(place)}, which is neither the "
+                "depot nor a refuel stop (the UAV cannot hover-wait)"
+            )
+    return bad
+
+
+def metrics_rule(r: PlanRecord) -> list[str]:
+    """The file's metrics are those the legs give."""
+    bad = []
+    mine = r.metrics()
+    for key in ("mission_time", "uav_energy", "ugv_energy", "total_energy"):
+        if key not in r.claimed:
+            bad.append(f"metrics.{key} is missing")
+            continue
+        value, claimed = getattr(mine, key), r.claimed[key]
+        if not _finite(claimed) or abs(claimed - value) > (
+            1e-6 * max(1.0, abs(value))
+        ):
+            bad.append(
+                f"metrics.{key} is {claimed!r} but the legs give {value:.6g}"
+            )
+    return bad
+
+
+#: Every rule, in the order their violations are listed.
+RULES: tuple[Callable[[PlanRecord], list[str]], ...] = (
+    vehicles_rule,
+    timelines_rule,
+    visits_rule,
+    drives_rule,
+    fuel_rule,
+    flights_rule,
+    rides_rule,
+    recharges_rule,
+    waits_rule,
+    metrics_rule,
+)
+
+
+def verify(data) -> Report:
+    """Check a plan against every rule of a feasible mission.
+
+    Parameters
+    ----------
+    data
+        The parsed JSON of a plan file, or a :class:`Plan`. Malformed
+        contents give a report naming the problem, never an exception.
+    """
+    record = parse(data)
+    if isinstance(record, str):
+        return Report((record,), None)
+    bad: list[str] = []
+    try:
+        bad += vehicles_rule(record)
+        bad += timelines_rule(record)
+        if not record.uav_legs or not record.ugv_legs:
+            return Report(tuple(bad), None)
+        for rule in RULES[2:]:
+            bad += rule(record)
+        return Report(tuple(bad), record.metrics())
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as e:
+        return Report((f"unreadable plan: {type(e).__name__} {e}",), None)

@@ -1,0 +1,401 @@
+"""Reproduce the paper's experiments: plan every suite with every method.
+
+:func:`reproduce` builds one task per (scenario, method, recharge model),
+runs them on any ``concurrent.futures`` executor (local processes by
+default; ``tcp://HOST:PORT`` for a Dask distributed scheduler), writes each
+plan as it arrives, and skips plans already written, so that an interrupted
+run resumes. Then it writes ``results.csv``, the paper's tables in Markdown
+and the figures.
+"""
+
+from __future__ import annotations
+
+import csv
+import sys
+import time
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+from ..errors import InfeasibleError, InputError
+from ..model.files import read_json, write_json, write_text
+from ..model.mission import load_plan
+from ..model.vehicles import UAV, RechargeModel
+from ..planners.api import METHODS, plan
+from ..solvers.bounds import mission_lower_bound
+from ..verify import verify
+from .report import best_table, compute_table, headline, paper_tables
+from .suites import SCALES, SUITES, load, peer_folder, suite_files
+
+COLUMNS = (
+    "suite",
+    "scale",
+    "scenario",
+    "method",
+    "recharge",
+    "mission_time_min",
+    "energy_mj",
+    "uav_energy_mj",
+    "ugv_energy_mj",
+    "compute_s",
+    "n_stops",
+    "flights",
+    "lower_bound_min",
+    "gap",
+    "feasible",
+    "valid",
+    "reason",
+    "plan",
+)
+
+
+def _row(task: dict, p=None, reason: str = "") -> dict:
+    row = {
+        k: task[k]
+        for k in ("suite", "scale", "scenario", "method", "recharge")
+    }
+    if p is None:
+        row.update(
+            mission_time_min="",
+            energy_mj="",
+            uav_energy_mj="",
+            ugv_energy_mj="",
+            compute_s=task.get("compute_s", 0.0),
+            n_stops="",
+            flights="",
+            lower_bound_min="",
+            gap="",
+            feasible=False,
+            valid=False,
+            reason=reason,
+            plan="",
+        )
+        return row
+    m = p.metrics
+    known = p.info.lower_bound
+    bound = (
+        known or mission_lower_bound(p.scenario, p.uav, p.ugv)
+    ).bound
+    row.update(
+        mission_time_min=round(m.mission_time / 60, 4),
+        energy_mj=round(m.total_energy / 1e6, 5),
+        uav_energy_mj=round(m.uav_energy / 1e6, 5),
+        ugv_energy_mj=round(m.ugv_energy / 1e6, 5),
+        compute_s=round(float(p.info.compute_time or 0.0), 3),
+        n_stops=len(p.stops),
+        flights=m.flights,
+        lower_bound_min=round(bound / 60, 4),
+        gap=round(1 - bound / m.mission_time, 4) if m.mission_time else 0.0,
+        feasible=True,
+        valid=verify(p).ok,
+        reason="",
+        plan=task["plan_rel"],
+    )
+    return row
+
+
+def run_task(task: dict) -> dict:
+    """Plan one task and write its plan file (runs in a worker)."""
+    scenario = load(task["scenario_path"])
+    uav = UAV(recharge=RechargeModel(task["recharge"]))
+    start = time.perf_counter()
+    try:
+        p = plan(
+            scenario, task["method"], uav=uav, time_limit=task["time_limit"]
+        )
+    except InfeasibleError as exc:
+        task = {**task, "compute_s": round(time.perf_counter() - start, 3)}
+        write_json(
+            task["refused_path"],
+            {"reason": str(exc), "compute_s": task["compute_s"]},
+        )
+        return _row(task, reason=str(exc))
+    p.save(task["plan_path"])
+    return _row(task, p)
+
+
+def _done_row(task: dict) -> dict | None:
+    """The row of a task whose result is already on disk."""
+    if Path(task["plan_path"]).exists():
+        return _row(task, load_plan(task["plan_path"]))
+    if Path(task["refused_path"]).exists():
+        refused = read_json(task["refused_path"])
+        return _row(
+            {**task, "compute_s": refused.get("compute_s", 0.0)},
+            reason=refused.get("reason", ""),
+        )
+    return None
+
+
+class Progress:
+    """A one-line progress bar with an estimate of the time left."""
+
+    def __init__(self, total: int, stream=None, width: int = 30) -> None:
+        self.total, self.done, self.width = total, 0, width
+        self.stream = stream or sys.stderr
+        self.start = time.perf_counter()
+        self.tty = getattr(self.stream, "isatty", lambda: False)()
+        self._last_line = -1
+
+    @staticmethod
+    def _clock(seconds: float) -> str:
+        m, s = divmod(round(seconds), 60)
+        return f"{m}:{s:02d}"
+
+    def line(self) -> str:
+        frac = self.done / self.total if self.total else 1.0
+        bar = "#" * int(frac * self.width)
+        elapsed = time.perf_counter() - self.start
+        left = (
+            elapsed / self.done * (self.total - self.done)
+            if self.done
+            else float("nan")
+        )
+        eta = self._clock(left) if self.done else "?"
+        return (
+            f"[{bar:<{self.width}}] {self.done}/{self.total} plans, "
+            f"{self._clock(elapsed)} elapsed, ~{eta} left"
+        )
+
+    def advance(self, n: int = 1) -> None:
+        self.done += n
+        if self.tty:
+            end = "\n" if self.done >= self.total else ""
+            print("\r" + self.line(), end=end, file=self.stream, flush=True)
+        else:  # a log: a line every tenth of the way
+            tenth = int(10 * self.done / max(self.total, 1))
+            if tenth != self._last_line or self.done >= self.total:
+                self._last_line = tenth
+                print(self.line(), file=self.stream, flush=True)
+
+
+def _executor(executor, jobs: int):
+    """(executor, owned) from an address, an executor or a job count."""
+    if isinstance(executor, Executor):
+        return executor, False
+    if isinstance(executor, str):
+        try:
+            from distributed import Client
+        except ImportError:
+            raise InputError(
+                "--executor needs Dask's distributed: pip install "
+                "'uavugv[dask]'"
+            ) from None
+        try:
+            client = Client(executor, timeout=10)
+        except (OSError, TimeoutError) as exc:
+            raise InputError(
+                f"cannot reach the Dask scheduler at {executor}: {exc}"
+            ) from None
+        return client.get_executor(), client
+    if jobs > 1:
+        return ProcessPoolExecutor(max_workers=jobs), True
+    return None, False
+
+
+def _cost(task: dict) -> float:
+    """A rough relative cost, to start the longest tasks first."""
+    scale = {"small": 1, "medium": 4, "large": 9}[task["scale"]]
+    method = {"ugv-only": 1, "paper-greedy": 1, "best": 9}.get(
+        task["method"], 6
+    )
+    return scale * method
+
+
+def build_tasks(
+    suites,
+    scales,
+    count,
+    methods,
+    recharges,
+    out: Path,
+    scenarios: Path,
+    time_limit: float,
+) -> list[dict]:
+    tasks = []
+    for suite in suites:
+        models = ("rate", "constant") if suite == "peer" else recharges
+        for scale in scales:
+            for path in suite_files(suite, scale, count, scenarios):
+                name = path.stem
+                for recharge in models:
+                    for method in methods:
+                        rel = (
+                            Path("plans")
+                            / suite
+                            / recharge
+                            / f"{name}-{method}.json"
+                        )
+                        tasks.append(
+                            {
+                                "suite": suite,
+                                "scale": scale,
+                                "scenario": name,
+                                "method": method,
+                                "recharge": recharge,
+                                "scenario_path": str(path),
+                                "plan_path": str(out / rel),
+                                "refused_path": str(
+                                    out / rel.with_suffix(".refused.json")
+                                ),
+                                "plan_rel": str(rel),
+                                "time_limit": time_limit,
+                            }
+                        )
+    return tasks
+
+
+def reproduce(
+    *,
+    suites=("free", "road"),
+    scales=SCALES,
+    count: int = 10,
+    methods=METHODS,
+    recharges=("rate",),
+    jobs: int = 2,
+    executor=None,
+    out="data/results",
+    scenarios="data/scenarios",
+    name: str = "results",
+    time_limit: float = 120.0,
+    progress=True,
+    figures: bool = True,
+) -> list[dict]:
+    """Plan every scenario of the suites with every method; write reports.
+
+    Parameters
+    ----------
+    suites, scales, count, methods, recharges
+        What to plan: suites among ``free``, ``road``, ``peer`` (the peer
+        suite is always planned with both recharge models), scales, how
+        many scenarios per scale (1-10), methods, recharge models.
+    jobs
+        Local worker processes when no executor is given. Default 2.
+    executor
+        A ``concurrent.futures.Executor`` or a Dask scheduler address
+        (``tcp://HOST:PORT``). Default: local processes.
+    out
+        Folder for ``plans/``, ``{name}.csv``, ``{name}.md`` and
+        ``figures/``.
+    scenarios
+        Folder of the generated suites (written there if missing).
+    time_limit
+        Planning budget per plan, s.
+
+    Returns
+    -------
+    list of dict
+        One row per task, with the columns of :data:`COLUMNS`.
+    """
+    for label, values, allowed in (
+        ("suite", suites, SUITES),
+        ("scale", scales, SCALES),
+        ("method", methods, METHODS),
+    ):
+        for v in values:
+            if v not in allowed:
+                raise InputError(
+                    f"unknown {label} {v!r}: use {', '.join(allowed)}"
+                )
+    if not 1 <= count <= 10:
+        raise InputError(f"count must be 1 to 10, got {count}")
+    if jobs < 1:
+        raise InputError(f"jobs must be at least 1, got {jobs}")
+    out = Path(out)
+    tasks = build_tasks(
+        suites,
+        scales,
+        count,
+        methods,
+        recharges,
+        out,
+        Path(scenarios),
+        time_limit,
+    )
+    rows: dict[int, dict] = {}
+    todo = []
+    for k, task in enumerate(tasks):
+        done = _done_row(task)
+        if done is None:
+            todo.append(k)
+        else:
+            rows[k] = done
+    bar = Progress(len(tasks), stream=None if progress is True else progress)
+    if progress:
+        bar.advance(len(rows))
+    todo.sort(key=lambda k: -_cost(tasks[k]))
+    pool, owned = _executor(executor, jobs)
+    try:
+        if pool is None:
+            for k in todo:
+                rows[k] = run_task(tasks[k])
+                if progress:
+                    bar.advance()
+        else:
+            futures = {pool.submit(run_task, tasks[k]): k for k in todo}
+            for future in as_completed(futures):
+                rows[futures[future]] = future.result()
+                if progress:
+                    bar.advance()
+    finally:
+        if owned is True:
+            pool.shutdown()
+        elif owned:
+            owned.close()
+    result = [rows[k] for k in range(len(tasks))]
+    write_reports(result, out, name=name, figures=figures)
+    return result
+
+
+def write_reports(
+    rows, out, *, name: str = "results", figures: bool = True
+) -> None:
+    """``{name}.csv``, ``{name}.md`` and ``figures/`` under ``out``."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = out / f".{name}.csv.tmp"
+    with open(tmp, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+    tmp.replace(out / f"{name}.csv")
+    text = [
+        f"# Benchmark results ({len(rows)} plans)\n",
+        "Written by `uavugv reproduce`. Improvement % is over `ugv-only` on "
+        "the same scenario (positive: shorter, or less energy).\n",
+        "## Mean improvements, free suite, next to the paper's (CP)\n",
+        headline(rows),
+        "",
+        "## `best` against `paper-cp` (time, energy, compute, gap)\n",
+        best_table(rows),
+        "",
+        "## Computational time (s)\n",
+        compute_table(rows),
+        "",
+        paper_tables(rows),
+    ]
+    write_text(out / f"{name}.md", "\n".join(text) + "\n")
+    if figures:
+        from ..views.plotting.plot_results import write_figures
+
+        write_figures(rows, out / "figures")
+
+
+def read_results(path) -> list[dict]:
+    """Rows of a ``results.csv``, numbers and booleans parsed."""
+    rows = []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            r["feasible"] = r["feasible"] == "True"
+            r["valid"] = r["valid"] == "True"
+            rows.append(r)
+    return rows
+
+
+def default_suites() -> tuple[str, ...]:
+    """free and road, and peer where the authors' scenarios are found."""
+    return (
+        ("free", "road", "peer")
+        if (peer_folder() / "small.json").exists()
+        else ("free", "road")
+    )
+

@@ -1,0 +1,16 @@
+"""The data model: what a mission is made of, with no solver in it.
+
+- :mod:`~uavugv.model.vehicles`: the UAV, the UGV and the recharge model.
+- :mod:`~uavugv.model.scenario`: depot, points, road network.
+- :mod:`~uavugv.model.ground`: where the UGV can stop and what it drives.
+- :mod:`~uavugv.model.geometry`: polyline lengths, distance matrices, the
+  "same place" tolerance.
+- :mod:`~uavugv.model.legs`: legs, leg modes and metrics.
+- :mod:`~uavugv.model.records`: what planners record, as typed values.
+- :mod:`~uavugv.model.mission`: :class:`Plan` and the plan file.
+- :mod:`~uavugv.model.io`, :mod:`~uavugv.model.files`: scenario files,
+  JSON and atomic writes.
+
+May import: numpy, the standard library and :mod:`uavugv.errors`; nothing
+else of uavugv (every other layer builds on this one).
+"""

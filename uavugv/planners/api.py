@@ -1,0 +1,152 @@
+"""``plan(scenario, method=...) -> Plan``: the one entry point.
+
+Methods:
+
+``paper-greedy``
+    Greedy set cover (Alg. 1) for the stops, a shortest UGV tour over them,
+    allocation, one E-VRPTW per subproblem, the UAV and UGV planners
+    exchanging arrival and recharge times (Alg. 2 and 3).
+``paper-cp``
+    The same with CP-SAT set cover (Eq. 3-7): every minimum stop set found
+    (up to ``cover.max_sets``) is planned and the shortest mission kept.
+``ugv-only``
+    The baseline: the UGV drives a shortest tour through every point, the
+    UAV stays at the depot.
+``best`` (the default of ``uavugv plan``)
+    The shortest mission among ``ugv-only``, ``paper-cp`` and the leapfrog
+    planner (:mod:`uavugv.planners.leapfrog`): never worse than any of
+    them.
+
+Every plan carries a lower bound on the mission time
+(:mod:`uavugv.solvers.bounds`) and its gap, in ``plan.info``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import time
+
+from ..errors import InfeasibleError, InputError
+from ..model.ground import Ground
+from ..model.mission import Plan
+from ..model.records import Candidate
+from ..model.scenario import Scenario
+from ..model.vehicles import UAV, UGV
+from ..solvers.bounds import mission_lower_bound
+from ..solvers.tour import clear_tour_cache
+from .leapfrog import leapfrog
+from .options import Budget, PlannerOptions
+from .paper import paper
+from .ugv_only import ugv_only
+
+METHODS = ("ugv-only", "paper-greedy", "paper-cp", "best")
+
+
+def plan(
+    scenario: Scenario,
+    method: str = "paper-cp",
+    *,
+    uav: UAV | None = None,
+    ugv: UGV | None = None,
+    options: PlannerOptions | None = None,
+    **overrides,
+) -> Plan:
+    """Plan a mission.
+
+    Parameters
+    ----------
+    scenario
+        What to visit.
+    method
+        One of :data:`METHODS`. Default ``"paper-cp"``.
+    uav, ugv
+        The vehicles. Default ``UAV()``, ``UGV()`` (the paper's).
+    options
+        Budgets and switches (:class:`PlannerOptions`); keyword
+        ``overrides`` replace single fields: ``plan(s, time_limit=30)``,
+        ``plan(s, sortie_time_limit=0.5)``
+        (:meth:`PlannerOptions.with_overrides`).
+
+    Returns
+    -------
+    Plan
+        A feasible plan, checked by :func:`uavugv.verify` in tests.
+
+    Raises
+    ------
+    InputError
+        For an unknown method or bad options; :class:`InfeasibleError` if
+        the scenario cannot be served.
+    """
+    if method not in METHODS:
+        raise InputError(
+            f"unknown method {method!r}: choose one of {', '.join(METHODS)}"
+        )
+    uav = uav or UAV()
+    ugv = ugv or UGV()
+    options = (options or PlannerOptions()).with_overrides(**overrides)
+    start = time.perf_counter()
+    # Tours are shared within one plan (best asks for some twice), not
+    # across plans, so that every plan's compute time is its own.
+    clear_tour_cache()
+    budget = Budget(options.time_limit)
+    ground = Ground.of(scenario)
+    if method == "ugv-only":
+        result = ugv_only(ground, uav, ugv, options, budget)
+    elif method == "best":
+        result = _best(ground, uav, ugv, options, budget)
+    else:
+        result = paper(ground, uav, ugv, options, budget, method)
+    bound = mission_lower_bound(scenario, uav, ugv)
+    gap = (
+        1 - bound.bound / result.mission_time
+        if result.mission_time > 0
+        else 0.0
+    )
+    info = result.info.replace(
+        lower_bound=bound,
+        gap=gap,
+        compute_time=time.perf_counter() - start,
+    )
+    return result.replace(info=info)
+
+
+def _best(ground, uav, ugv, options, budget) -> Plan:
+    """The shortest of ugv-only, paper-cp and leapfrog (ties: energy)."""
+    candidates = []
+    # Off-road points: the UGV alone cannot serve this scenario.
+    with contextlib.suppress(InfeasibleError):
+        candidates.append(ugv_only(ground, uav, ugv, options, budget))
+    try:
+        candidates.append(
+            paper(ground, uav, ugv, options, budget, "paper-cp")
+        )
+    except InfeasibleError:
+        if not candidates:
+            raise
+    frog = leapfrog(
+        ground,
+        uav,
+        ugv,
+        time_limit=budget.cap(options.tour.time_limit),
+        tour=options.tour,
+        options=options.leapfrog,
+    )
+    if frog is not None:
+        candidates.append(frog)
+    if not candidates:
+        raise InfeasibleError("no method found a plan for this scenario")
+    chosen = min(
+        candidates,
+        key=lambda p: (p.metrics.mission_time, p.metrics.total_energy),
+    )
+    info = chosen.info.replace(
+        chosen=chosen.method,
+        candidates=tuple(
+            Candidate(
+                p.method, p.metrics.mission_time, p.metrics.total_energy
+            )
+            for p in candidates
+        ),
+    )
+    return chosen.replace(method="best", info=info)

@@ -1,0 +1,296 @@
+"""The planners' parameters: budgets, solver limits and switches, grouped
+by the step they steer, and loadable from a TOML file.
+
+``PlannerOptions()`` holds every default. A TOML file sets any of them::
+
+    time_limit = 60          # s, the whole planning
+    allow_ride = true
+
+    [cover]                  # set cover (paper-cp)
+    time_limit = 10
+    max_sets = 10
+
+    [tour]                   # every tour solver call
+    time_limit = 10
+    solution_limit = 300
+
+    [sortie]                 # each subproblem's E-VRPTW
+    time_limit = 2
+    solution_limit = 200
+
+    [leapfrog]               # the split-tour search of best
+    keep_labels = 12
+    max_evals = 500
+    neighbours = 8
+    reach_fraction = 0.95
+
+``PlannerOptions.from_file("planner.toml")`` reads it (``uavugv plan ...
+--config planner.toml``); fields it leaves out keep their defaults.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from dataclasses import asdict, dataclass, field, fields, replace
+from pathlib import Path
+
+from ..errors import InputError
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - Python 3.10
+    import tomli as tomllib
+
+
+def _positive(group: str, name: str, value) -> None:
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if not (ok and math.isfinite(value) and value > 0):
+        label = f"{group} {name}".strip().replace("_", " ")
+        raise InputError(f"{label} must be positive, got {value!r}")
+
+
+def _whole(group: str, name: str, value) -> None:
+    ok = isinstance(value, int) and not isinstance(value, bool)
+    if not (ok and value >= 1):
+        label = f"{group} {name}".strip().replace("_", " ")
+        raise InputError(
+            f"{label} must be a whole number >= 1, got {value!r}"
+        )
+
+
+@dataclass(frozen=True)
+class CoverOptions:
+    """Set cover (``paper-cp``).
+
+    Parameters
+    ----------
+    time_limit
+        CP-SAT budget, s. Default 10 s.
+    max_sets
+        How many minimum stop sets are enumerated and planned at most.
+        Default 10.
+    """
+
+    time_limit: float = 10.0
+    max_sets: int = 10
+
+    def __post_init__(self) -> None:
+        _positive("cover", "time_limit", self.time_limit)
+        _whole("cover", "max_sets", self.max_sets)
+
+
+@dataclass(frozen=True)
+class TourOptions:
+    """Every tour (TSP) solver call.
+
+    Parameters
+    ----------
+    time_limit
+        Wall-time cap, s. Default 10 s.
+    solution_limit
+        Solutions guided local search visits; what normally ends the
+        search, so that tours are deterministic. Default 300.
+    """
+
+    time_limit: float = 10.0
+    solution_limit: int = 300
+
+    def __post_init__(self) -> None:
+        _positive("tour", "time_limit", self.time_limit)
+        _whole("tour", "solution_limit", self.solution_limit)
+
+
+@dataclass(frozen=True)
+class SortieOptions:
+    """Each subproblem's E-VRPTW.
+
+    Parameters
+    ----------
+    time_limit
+        Wall-time cap, s. Default 2 s.
+    solution_limit
+        Solutions guided local search visits. Default 200.
+    """
+
+    time_limit: float = 2.0
+    solution_limit: int = 200
+
+    def __post_init__(self) -> None:
+        _positive("sortie", "time_limit", self.time_limit)
+        _whole("sortie", "solution_limit", self.solution_limit)
+
+
+@dataclass(frozen=True)
+class LeapfrogOptions:
+    """The split-tour search inside ``best``
+    (:mod:`uavugv.planners.leapfrog`).
+
+    Parameters
+    ----------
+    keep_labels
+        Non-dominated (time, fuel) labels the split keeps per rendezvous
+        (exact when none is cut). Default 12.
+    max_evals
+        Split evaluations the Or-opt improvement may spend (a count, not a
+        clock, so that plans are deterministic). Default 500.
+    neighbours
+        Nearest points next to which Or-opt tries to move a run. Default 8.
+    reach_fraction
+        Fraction of the UAV's range that an inserted off-road point's
+        flight may use when the road-first tour is built. Default 0.95.
+    """
+
+    keep_labels: int = 12
+    max_evals: int = 500
+    neighbours: int = 8
+    reach_fraction: float = 0.95
+
+    def __post_init__(self) -> None:
+        for name in ("keep_labels", "max_evals", "neighbours"):
+            _whole("leapfrog", name, getattr(self, name))
+        f = self.reach_fraction
+        if not (isinstance(f, (int, float)) and 0 < f <= 1):
+            raise InputError(
+                f"leapfrog reach fraction must be in (0, 1], got {f!r}"
+            )
+
+
+_GROUPS = {
+    "cover": CoverOptions,
+    "tour": TourOptions,
+    "sortie": SortieOptions,
+    "leapfrog": LeapfrogOptions,
+}
+
+
+@dataclass(frozen=True)
+class PlannerOptions:
+    """Budgets and switches of the planners.
+
+    Parameters
+    ----------
+    time_limit
+        Wall-time budget of the whole planning, s. ``paper-cp`` stops
+        evaluating further stop sets when it is spent and returns the best
+        mission so far; every solver call is capped by what is left.
+        Default 120 s.
+    allow_ride
+        Whether the UAV may ride on the UGV. Default on.
+    cover, tour, sortie, leapfrog
+        The parameters of each step; see their classes.
+    """
+
+    time_limit: float = 120.0
+    allow_ride: bool = True
+    cover: CoverOptions = field(default_factory=CoverOptions)
+    tour: TourOptions = field(default_factory=TourOptions)
+    sortie: SortieOptions = field(default_factory=SortieOptions)
+    leapfrog: LeapfrogOptions = field(default_factory=LeapfrogOptions)
+
+    def __post_init__(self) -> None:
+        _positive("", "time_limit", self.time_limit)
+        if not isinstance(self.allow_ride, bool):
+            raise InputError(
+                f"allow_ride must be true or false, got {self.allow_ride!r}"
+            )
+        for name, kind in _GROUPS.items():
+            if not isinstance(getattr(self, name), kind):
+                raise InputError(
+                    f"options.{name} must be a {kind.__name__}, got "
+                    f"{type(getattr(self, name)).__name__}"
+                )
+
+    def with_overrides(self, **overrides) -> PlannerOptions:
+        """A copy with single fields replaced.
+
+        Top-level fields by name (``time_limit=30``), grouped ones as
+        ``group_field`` (``sortie_time_limit=0.5``, ``cover_max_sets=3``),
+        or a whole group (``cover=CoverOptions(...)``).
+        """
+        top, groups = {}, {}
+        for key, value in overrides.items():
+            if key in _FIELDS:
+                top[key] = value
+                continue
+            group, _, name = key.partition("_")
+            kind = _GROUPS.get(group)
+            if kind is None or name not in {f.name for f in fields(kind)}:
+                raise InputError(
+                    f"unknown planner option {key!r}: known are "
+                    f"{', '.join(sorted(_FIELDS | _flat_names()))}"
+                )
+            groups.setdefault(group, {})[name] = value
+        for group, changes in groups.items():
+            top[group] = replace(top.get(group, getattr(self, group)), **changes)
+        return replace(self, **top)
+
+    def to_dict(self) -> dict:
+        """Every option, grouped as in the TOML file."""
+        return asdict(self)
+
+    @staticmethod
+    def from_dict(data: dict, where: str = "options") -> PlannerOptions:
+        """Options from a dict of the TOML file's shape."""
+        top, groups = {}, {}
+        for key, value in data.items():
+            if key in _GROUPS:
+                if not isinstance(value, dict):
+                    raise InputError(f"{where}: [{key}] must be a table")
+                known = {f.name for f in fields(_GROUPS[key])}
+                for name in value:
+                    if name not in known:
+                        raise InputError(
+                            f"{where}: unknown option {name!r} in [{key}]; "
+                            f"known: {', '.join(sorted(known))}"
+                        )
+                groups[key] = _GROUPS[key](**value)
+            elif key in _FIELDS - set(_GROUPS):
+                top[key] = value
+            else:
+                raise InputError(
+                    f"{where}: unknown option {key!r}; known: "
+                    f"{', '.join(sorted(_FIELDS))}"
+                )
+        return PlannerOptions(**top, **groups)
+
+    @staticmethod
+    def from_file(path) -> PlannerOptions:
+        """Options from a TOML file (module docstring)."""
+        path = Path(path)
+        try:
+            data = tomllib.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise InputError(f"{path}: no such file") from None
+        except (OSError, UnicodeDecodeError) as exc:
+            raise InputError(f"{path}: cannot read ({exc})") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise InputError(f"{path}: not valid TOML ({exc})") from None
+        return PlannerOptions.from_dict(data, where=str(path))
+
+
+_FIELDS = {f.name for f in fields(PlannerOptions)}
+
+
+def _flat_names() -> set[str]:
+    return {
+        f"{group}_{f.name}"
+        for group, kind in _GROUPS.items()
+        for f in fields(kind)
+    }
+
+
+class Budget:
+    """The wall-clock budget shared by every solver call of one plan."""
+
+    def __init__(self, seconds: float) -> None:
+        self.deadline = time.perf_counter() + seconds
+
+    def left(self) -> float:
+        """Seconds left (negative once spent)."""
+        return self.deadline - time.perf_counter()
+
+    def cap(self, seconds: float) -> float:
+        """``seconds``, or what is left if less (at least 10 ms)."""
+        return max(0.01, min(seconds, self.left()))

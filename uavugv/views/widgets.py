@@ -1,0 +1,186 @@
+"""Sliders that re-plan: fuel capacity and scale factor (ipywidgets).
+
+:class:`PlannerWidget` shows sliders for the UAV's capacity and the map's
+scale factor, with controls for the number of points, the seed and the
+method. A plan is made only when a slider is released
+(``continuous_update=False``) and every plan is cached by its parameters,
+so going back to a setting is instant. Each re-plan refreshes the 2D
+mission figure, the metrics table and, if one is attached, the 3D view.
+"""
+
+from __future__ import annotations
+
+import time
+
+import ipywidgets as w
+import matplotlib.pyplot as plt
+
+from ..errors import InputError
+from ..experiments.generate import free_scenario
+from ..model.mission import Plan
+from ..model.vehicles import UAV
+from ..planners.api import plan as make_plan
+from .plotting import plot_mission
+
+
+class PlannerWidget:
+    """Interactive re-planning in a notebook.
+
+    Parameters
+    ----------
+    capacity_kj, scale_factor, n_points, seed, method
+        Initial values. Defaults: 287.7 kJ, 1.5, 20 points, seed 0,
+        ``paper-greedy``.
+    time_limit
+        Planning budget of each re-plan, s. Default 20 s.
+    viewer
+        A :class:`uavugv.scene3d.PlanViewer` to refresh too, or ``None``.
+    """
+
+    def __init__(
+        self,
+        *,
+        capacity_kj: float = 287.7,
+        scale_factor: float = 1.5,
+        n_points: int = 20,
+        seed: int = 0,
+        method: str = "paper-greedy",
+        time_limit: float = 20.0,
+        viewer=None,
+    ) -> None:
+        style = {"description_width": "110px"}
+        layout = w.Layout(width="420px")
+        self.capacity = w.FloatSlider(
+            value=capacity_kj,
+            min=100.0,
+            max=600.0,
+            step=10.0,
+            description="capacity (kJ)",
+            continuous_update=False,
+            style=style,
+            layout=layout,
+        )
+        self.scale = w.FloatSlider(
+            value=scale_factor,
+            min=0.5,
+            max=9.0,
+            step=0.5,
+            description="scale factor",
+            continuous_update=False,
+            style=style,
+            layout=layout,
+        )
+        self.points = w.IntSlider(
+            value=n_points,
+            min=2,
+            max=100,
+            description="points",
+            continuous_update=False,
+            style=style,
+            layout=layout,
+        )
+        self.seed = w.BoundedIntText(
+            value=seed, min=0, max=10**6, description="seed", style=style
+        )
+        self.method = w.Dropdown(
+            options=["paper-greedy", "paper-cp", "best", "ugv-only"],
+            value=method,
+            description="method",
+            style=style,
+        )
+        self.metrics = w.HTML()
+        self.figure = w.Output(layout=w.Layout(width="520px"))
+        self.time_limit = time_limit
+        self.viewer = viewer
+        self.cache: dict[tuple, Plan] = {}
+        self.last_seconds = 0.0
+        self.plan: Plan | None = None
+        for control in (
+            self.capacity,
+            self.scale,
+            self.points,
+            self.seed,
+            self.method,
+        ):
+            control.observe(self._changed, names="value")
+        self.box = w.HBox(
+            [
+                w.VBox(
+                    [
+                        self.capacity,
+                        self.scale,
+                        self.points,
+                        self.seed,
+                        self.method,
+                        self.metrics,
+                    ]
+                ),
+                self.figure,
+            ]
+        )
+        self.replan()
+
+    def key(self) -> tuple:
+        return (
+            round(self.capacity.value, 3),
+            round(self.scale.value, 3),
+            int(self.points.value),
+            int(self.seed.value),
+            self.method.value,
+        )
+
+    def _changed(self, _change) -> None:
+        self.replan()
+
+    def replan(self) -> Plan | None:
+        """Plan for the current settings (cached) and refresh the views."""
+        key = self.key()
+        start = time.perf_counter()
+        try:
+            if key not in self.cache:
+                capacity, scale, n, seed, method = key
+                uav = UAV(capacity=capacity * 1000.0)
+                scenario = free_scenario(scale, n, seed=seed, uav=uav)
+                self.cache[key] = make_plan(
+                    scenario,
+                    method,
+                    uav=uav,
+                    time_limit=self.time_limit,
+                    sortie_time_limit=0.5,
+                    cover_max_sets=3,
+                )
+        except InputError as exc:
+            self.metrics.value = f"<b>cannot plan:</b> {exc}"
+            return None
+        self.last_seconds = time.perf_counter() - start
+        self.plan = self.cache[key]
+        self._refresh()
+        return self.plan
+
+    def _refresh(self) -> None:
+        p = self.plan
+        m = p.metrics
+        self.metrics.value = (
+            "<table>"
+            f"<tr><td>mission</td><td>{m.mission_time / 60:.1f} min</td></tr>"
+            f"<tr><td>energy</td><td>{m.total_energy / 1e6:.2f} MJ</td></tr>"
+            f"<tr><td>refuel stops</td><td>{len(p.stops)}</td></tr>"
+            f"<tr><td>UAV flights</td><td>{m.flights}</td></tr>"
+            f"<tr><td>UGV waiting</td><td>{m.ugv_wait_time / 60:.1f} min"
+            "</td></tr>"
+            f"<tr><td>re-plan</td><td>{self.last_seconds:.2f} s</td></tr>"
+            "</table>"
+        )
+        self.figure.clear_output(wait=True)
+        with self.figure:
+            fig, ax = plt.subplots(figsize=(5.5, 5.5))
+            plot_mission(p, ax=ax)
+            plt.show()
+            plt.close(fig)
+        if self.viewer is not None:
+            self.viewer.show_plan(p)
+
+    def _ipython_display_(self) -> None:
+        from IPython.display import display
+
+        display(self.box)
