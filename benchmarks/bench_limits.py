@@ -15,14 +15,14 @@ import sys
 CHILD = r"""
 import json, resource, sys, time
 from uavugv import plan, verify
-from uavugv.generate import free_scenario
+from uavugv.experiments.generate import free_scenario
 n, method, limit = int(sys.argv[1]), sys.argv[2], float(sys.argv[3])
 s = free_scenario("large" if n == 100 else 9.0, n, seed=1)
 t = time.perf_counter()
 p = plan(s, method, time_limit=limit)
 wall = time.perf_counter() - t
 print(json.dumps({"wall": wall, "mission_min": p.mission_time / 60,
-                  "valid": verify(p).ok, "chosen": p.info.get("chosen"),
+                  "valid": verify(p).ok, "chosen": p.info.chosen,
                   "rss_mib": resource.getrusage(
                       resource.RUSAGE_SELF).ru_maxrss / 1024}))
 """

@@ -19,8 +19,8 @@ import time
 CHILD = r"""
 import json, resource, sys, time
 from uavugv import plan, verify
-from uavugv.generate import free_scenario
-from uavugv.io import read_scenario
+from uavugv.experiments.generate import free_scenario
+from uavugv.model.io import read_scenario
 src, method = sys.argv[1], sys.argv[2]
 s = read_scenario(src) if src.endswith(".json") else free_scenario(
     "large", seed=int(src))

@@ -4,7 +4,7 @@ Usage: python benchmarks/bench_tiny.py [--seeds 10] [--points 6]
 
 For free-terrain scenarios of a few points (scale factor 1, so stops are
 needed), compares the mission time of ``best`` with the exhaustive optimum
-over every visiting order and split (:mod:`uavugv.exhaustive`) and with the
+over every visiting order and split (:mod:`uavugv.planners.exhaustive`) and with the
 lower bound.
 """
 
@@ -12,10 +12,10 @@ import argparse
 import statistics
 
 from uavugv import UAV, UGV, plan
-from uavugv.bounds import mission_lower_bound
-from uavugv.exhaustive import exhaustive
-from uavugv.generate import free_scenario
-from uavugv.ground import Ground
+from uavugv.solvers.bounds import mission_lower_bound
+from uavugv.planners.exhaustive import exhaustive
+from uavugv.experiments.generate import free_scenario
+from uavugv.model.ground import Ground
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--seeds", type=int, default=10)
@@ -30,13 +30,13 @@ for seed in range(args.seeds):
     s = free_scenario(1.0, args.points, seed=seed)
     best = plan(s, "best")
     exact = exhaustive(Ground.of(s), UAV(), UGV())
-    bound = mission_lower_bound(s, UAV(), UGV())["bound"]
+    bound = mission_lower_bound(s, UAV(), UGV()).bound
     ratios.append(best.mission_time / exact.mission_time)
     gaps.append(1 - bound / exact.mission_time)
     print(
         f"{seed:>4} {best.mission_time / 60:>9.1f} "
         f"{exact.mission_time / 60:>11.1f} {bound / 60:>7.1f} "
-        f"{ratios[-1]:>9.3f} {best.info['chosen']}"
+        f"{ratios[-1]:>9.3f} {best.info.chosen}"
     )
 print(
     f"mean best/exhaustive {statistics.mean(ratios):.3f}, max "

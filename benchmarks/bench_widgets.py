@@ -14,7 +14,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-from uavugv.widgets import PlannerWidget
+from uavugv.views.widgets import PlannerWidget
 
 
 def timed(widget, kj):

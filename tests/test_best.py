@@ -4,7 +4,7 @@ import pytest
 from conftest import assert_valid
 
 from uavugv import InfeasibleError, plan
-from uavugv.suites import make_scenario
+from uavugv.experiments.suites import make_scenario
 
 
 @pytest.mark.parametrize(
@@ -30,14 +30,14 @@ def test_best_is_never_worse(suite, scale, index):
         alone = None
     if alone is not None:
         assert best.mission_time <= alone.mission_time + 1e-6
-    bound = best.info["lower_bound"]["bound"]
+    bound = best.info.lower_bound.bound
     assert 0 < bound <= best.mission_time
-    assert best.info["gap"] == pytest.approx(1 - bound / best.mission_time)
-    assert best.info["chosen"] in best.info["candidates"]
+    assert best.info.gap == pytest.approx(1 - bound / best.mission_time)
+    assert best.info.candidate(best.info.chosen) is not None
 
 
 def test_every_method_reports_a_bound_below_its_mission(four_points):
     """The lower bound holds under every method's plan."""
     for method in ("ugv-only", "paper-greedy", "paper-cp", "best"):
         p = plan(four_points, method)
-        assert p.info["lower_bound"]["bound"] <= p.mission_time + 1e-9
+        assert p.info.lower_bound.bound <= p.mission_time + 1e-9

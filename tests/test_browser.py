@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from uavugv import plan
-from uavugv.generate import free_scenario
-from uavugv.scene3d import UAV_RGB, UGV_RGB, export_html
+from uavugv.experiments.generate import free_scenario
+from uavugv.views.scene3d import UAV_RGB, UGV_RGB, export_html
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from uavugv import UAV
-from uavugv.generate import free_scenario, road_scenario
-from uavugv.scenario import farthest_distance, map_side
+from uavugv import free_scenario, road_scenario
+from uavugv.model.scenario import farthest_distance, map_side
 
 
 @pytest.mark.parametrize(

@@ -8,9 +8,9 @@ from conftest import assert_valid
 
 from uavugv import InputError, Scenario, plan
 from uavugv.cli import main
-from uavugv.generate import free_scenario
-from uavugv.io import read_scenario
-from uavugv.plan import write_json
+from uavugv.experiments.generate import free_scenario
+from uavugv.model.io import read_scenario
+from uavugv.model.files import write_json
 
 
 @pytest.mark.parametrize(

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from uavugv import InputError
-from uavugv.io import read_scenario, write_scenario
-from uavugv.plan import load_plan
+from uavugv.model.io import read_scenario, write_scenario
+from uavugv import load_plan
 
 
 def write(tmp_path, data, name="s.json"):

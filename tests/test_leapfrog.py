@@ -7,13 +7,13 @@ import pytest
 from conftest import assert_valid
 
 from uavugv import UAV, UGV, RechargeModel, plan
-from uavugv.bounds import mission_lower_bound, one_tree_bound
-from uavugv.exhaustive import exhaustive, exhaustive_leapfrog
-from uavugv.generate import free_scenario, road_scenario
-from uavugv.ground import Ground
-from uavugv.leapfrog import build_leapfrog, leapfrog, split_tour
-from uavugv.suites import make_scenario
-from uavugv.tour import tour_length
+from uavugv.solvers.bounds import mission_lower_bound, one_tree_bound
+from uavugv.planners.exhaustive import exhaustive, exhaustive_leapfrog
+from uavugv import free_scenario, road_scenario
+from uavugv.model.ground import Ground
+from uavugv.planners.leapfrog import build_leapfrog, leapfrog, split_tour
+from uavugv.experiments.suites import make_scenario
+from uavugv.solvers.tour import tour_length
 
 
 def split_cost(ground, order, legs, uav, ugv):
@@ -139,7 +139,7 @@ def test_tiny_best_against_exhaustive_search(seed):
     assert exact.mission_time <= exhaustive_leapfrog(g, uav, ugv).mission_time
     best = plan(s, "best")
     assert_valid(best)
-    frog = best.info["candidates"]["leapfrog"]["mission_time"]
+    frog = best.info.candidate("leapfrog").mission_time
     assert exact.mission_time <= frog + 1e-6
-    bound = mission_lower_bound(s, uav, ugv)["bound"]
+    bound = mission_lower_bound(s, uav, ugv).bound
     assert bound <= exact.mission_time and bound <= best.mission_time

@@ -4,7 +4,7 @@ import pytest
 from conftest import PEER, assert_valid
 
 from uavugv import plan
-from uavugv.io import read_scenario
+from uavugv.model.io import read_scenario
 
 
 @pytest.mark.parametrize("name", ["small", "medium", "large"])

@@ -14,7 +14,7 @@ from uavugv import (
     Scenario,
     plan,
 )
-from uavugv.generate import free_scenario, road_scenario
+from uavugv import free_scenario, road_scenario
 
 FAST = {"time_limit": 30.0, "sortie_time_limit": 0.5}
 
@@ -69,7 +69,7 @@ def test_paper_cp_keeps_the_best_stop_set(tiny_free):
     """paper-cp's mission is the shortest among the sets it evaluated."""
     p = plan(tiny_free, "paper-cp", **FAST)
     assert_valid(p)
-    times = [e["mission_time"] for e in p.info["stop_sets_evaluated"]]
+    times = [e.mission_time for e in p.info.details.stop_sets_evaluated]
     assert p.mission_time == pytest.approx(min(times))
 
 

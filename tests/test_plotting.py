@@ -8,8 +8,8 @@ import matplotlib.pyplot as plt
 import pytest
 
 from uavugv import plan
-from uavugv.generate import road_scenario
-from uavugv.plotting import (
+from uavugv.experiments.generate import road_scenario
+from uavugv.views.plotting import (
     plot_coverage,
     plot_fuel,
     plot_mission,
@@ -86,7 +86,6 @@ def test_allocation_only_draws_no_flights(road_plan):
     with_flights, alone = plt.subplots()[1], plt.subplots()[1]
     plot_subproblem(road_plan, 0, ax=with_flights)
     plot_subproblem(road_plan, 0, ax=alone, flights=False)
-    sp = road_plan.info["subproblems"][0]
-    n = bool(sp["first"]) + len(sp["sorties"]) + len(sp["origin_sorties"])
+    n = road_plan.info.details.subproblems[0].flights
     assert len(with_flights.lines) - len(alone.lines) == n
     plt.close("all")

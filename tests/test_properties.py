@@ -17,7 +17,7 @@ SETTINGS = settings(
     suppress_health_check=[HealthCheck.too_slow],
     derandomize=True,
 )
-FAST = {"time_limit": 20, "sortie_time_limit": 0.3, "max_cover_sets": 2}
+FAST = {"time_limit": 20, "sortie_time_limit": 0.3, "cover_max_sets": 2}
 
 
 @st.composite

@@ -4,9 +4,9 @@ import csv
 
 import pytest
 
-import uavugv.reproduce as rep
+import uavugv.experiments.reproduce as rep
 from uavugv.cli import main
-from uavugv.reproduce import COLUMNS, read_results, reproduce
+from uavugv.experiments.reproduce import COLUMNS, read_results, reproduce
 
 SMALL = {
     "suites": ("free", "road"),

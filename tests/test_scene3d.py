@@ -7,9 +7,9 @@ import pytest
 from conftest import assert_valid
 
 from uavugv import plan
-from uavugv.generate import free_scenario
-from uavugv.playback import state_at
-from uavugv.scene3d import PlanViewer, export_html
+from uavugv.experiments.generate import free_scenario
+from uavugv.views.playback import state_at
+from uavugv.views.scene3d import PlanViewer, export_html
 
 
 @pytest.fixture(scope="module")

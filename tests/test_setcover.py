@@ -5,7 +5,7 @@ import itertools
 import numpy as np
 import pytest
 
-from uavugv.setcover import cpsat_set_cover, greedy_set_cover
+from uavugv.solvers.setcover import cpsat_set_cover, greedy_set_cover
 
 
 def brute_force(cover):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from uavugv import UAV, InfeasibleError, RechargeModel
-from uavugv.sorties import route_time, solve_sorties, sortie_cost
+from uavugv.solvers.sorties import route_time, solve_sorties, sortie_cost
 
 
 def partitions(items):

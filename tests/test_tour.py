@@ -5,7 +5,7 @@ import itertools
 import numpy as np
 import pytest
 
-from uavugv.tour import solve_tour, tour_length
+from uavugv.solvers.tour import solve_tour, tour_length
 
 
 def matrix(seed, n):

@@ -5,7 +5,7 @@ import copy
 import pytest
 
 from uavugv import plan, verify
-from uavugv.generate import free_scenario
+from uavugv.experiments.generate import free_scenario
 
 
 @pytest.fixture(scope="module")

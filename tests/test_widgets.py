@@ -6,7 +6,7 @@ matplotlib.use("Agg")
 
 from conftest import assert_valid
 
-from uavugv.widgets import PlannerWidget
+from uavugv.views.widgets import PlannerWidget
 
 
 def test_sliders_replan_and_cache():

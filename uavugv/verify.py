@@ -176,7 +176,7 @@ def parse(data) -> PlanRecord | str:
             road_edges=frozenset(edges),
             claimed=dict(data.get("metrics") or {}),
         )
-    except (KeyError, TypeError, ValueError) as exc:
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
         return f"unreadable plan: {type(exc).__name__} {exc}"
 
 
