@@ -72,9 +72,7 @@ def _row(task: dict, p=None, reason: str = "") -> dict:
         return row
     m = p.metrics
     known = p.info.lower_bound
-    bound = (
-        known or mission_lower_bound(p.scenario, p.uav, p.ugv)
-    ).bound
+    bound = (known or mission_lower_bound(p.scenario, p.uav, p.ugv)).bound
     row.update(
         mission_time_min=round(m.mission_time / 60, 4),
         energy_mj=round(m.total_energy / 1e6, 5),
@@ -398,4 +396,3 @@ def default_suites() -> tuple[str, ...]:
         if (peer_folder() / "small.json").exists()
         else ("free", "road")
     )
-

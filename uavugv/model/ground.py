@@ -142,4 +142,3 @@ class Ground:
         if path[-1] != end:
             path.append(end)
         return path, [int(i) for i in order]
-

@@ -277,7 +277,10 @@ class SplitDetails:
     flights_planned: int | None = None
 
     def to_dict(self) -> dict:
-        out = {"stops": [list(p) for p in self.stops], "tour": list(self.order)}
+        out = {
+            "stops": [list(p) for p in self.stops],
+            "tour": list(self.order),
+        }
         if self.legs is not None:
             out["legs"] = [[i, j] for i, j in self.legs]
         if self.flights_planned is not None:
@@ -421,10 +424,14 @@ class PlanInfo:
                 for m, c in (work.pop("candidates", None) or {}).items()
             )
             bound = work.pop("lower_bound", None)
-            lower = None if bound is None else LowerBound(
-                float(bound["farthest"]),
-                float(bound["tour"]),
-                float(bound["bound"]),
+            lower = (
+                None
+                if bound is None
+                else LowerBound(
+                    float(bound["farthest"]),
+                    float(bound["tour"]),
+                    float(bound["bound"]),
+                )
             )
             gap = work.pop("gap", None)
             compute = work.pop("compute_time", None)

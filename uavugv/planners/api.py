@@ -118,9 +118,7 @@ def _best(ground, uav, ugv, options, budget) -> Plan:
     with contextlib.suppress(InfeasibleError):
         candidates.append(ugv_only(ground, uav, ugv, options, budget))
     try:
-        candidates.append(
-            paper(ground, uav, ugv, options, budget, "paper-cp")
-        )
+        candidates.append(paper(ground, uav, ugv, options, budget, "paper-cp"))
     except InfeasibleError:
         if not candidates:
             raise
@@ -143,9 +141,7 @@ def _best(ground, uav, ugv, options, budget) -> Plan:
     info = chosen.info.replace(
         chosen=chosen.method,
         candidates=tuple(
-            Candidate(
-                p.method, p.metrics.mission_time, p.metrics.total_energy
-            )
+            Candidate(p.method, p.metrics.mission_time, p.metrics.total_energy)
             for p in candidates
         ),
     )

@@ -186,7 +186,10 @@ def build_leapfrog(
         flights += 1
     details = SplitDetails(
         stops=tuple(
-            (float(ground.sites[sites[j]][0]), float(ground.sites[sites[j]][1]))
+            (
+                float(ground.sites[sites[j]][0]),
+                float(ground.sites[sites[j]][1]),
+            )
             for i, j in legs
             if j - i > 1 and j != len(sites) - 1
         ),

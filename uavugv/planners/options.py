@@ -55,9 +55,7 @@ def _whole(group: str, name: str, value) -> None:
     ok = isinstance(value, int) and not isinstance(value, bool)
     if not (ok and value >= 1):
         label = f"{group} {name}".strip().replace("_", " ")
-        raise InputError(
-            f"{label} must be a whole number >= 1, got {value!r}"
-        )
+        raise InputError(f"{label} must be a whole number >= 1, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -223,7 +221,9 @@ class PlannerOptions:
                 )
             groups.setdefault(group, {})[name] = value
         for group, changes in groups.items():
-            top[group] = replace(top.get(group, getattr(self, group)), **changes)
+            top[group] = replace(
+                top.get(group, getattr(self, group)), **changes
+            )
         return replace(self, **top)
 
     def to_dict(self) -> dict:

@@ -151,7 +151,12 @@ def paper_mission(
         last_at_depot = n == len(subproblems) - 1 and sp.destination == 0
         report.append(
             _fly_subproblem(
-                builder, ground, sp, flights, ugv_plan.drives, last_at_depot,
+                builder,
+                ground,
+                sp,
+                flights,
+                ugv_plan.drives,
+                last_at_depot,
                 options.allow_ride,
             )
         )
@@ -200,9 +205,7 @@ def _fly_subproblem(
     points = ground.scenario.points
     o_xy = tuple(ground.sites[sp.origin])
     d_xy = tuple(ground.sites[sp.destination])
-    path, visits = drives.get(
-        (sp.origin, sp.destination), ([o_xy, d_xy], [])
-    )
+    path, visits = drives.get((sp.origin, sp.destination), ([o_xy, d_xy], []))
     for route in flights.origin_sorties:
         builder.uav_fly([o_xy, *(points[i] for i in route), o_xy], route)
         builder.uav_recharge()

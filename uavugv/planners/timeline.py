@@ -60,7 +60,9 @@ class MissionBuilder:
     def ugv_wait_until(self, t: float) -> None:
         """Stand still until ``t`` (nothing if ``t`` is not later)."""
         if t > self.ugv_time:
-            self.ugv_legs.append(Leg(Mode.WAIT, self.ugv_time, t, (self.ugv_at,)))
+            self.ugv_legs.append(
+                Leg(Mode.WAIT, self.ugv_time, t, (self.ugv_at,))
+            )
             self.ugv_time = t
 
     def ugv_stop(self) -> None:

@@ -73,9 +73,7 @@ def one_tree_bound(xy: np.ndarray) -> float:
     return best
 
 
-def mission_lower_bound(
-    scenario: Scenario, uav: UAV, ugv: UGV
-) -> LowerBound:
+def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
     """Lower bounds on the mission time, s (module docstring).
 
     Returns

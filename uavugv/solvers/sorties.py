@@ -281,7 +281,15 @@ class _Subproblem:
         if allow_ride and origin != destination:
             t[0, 1] = 0  # vehicle 0 with no points rides on the UGV
         return _Subproblem(
-            origin, destination, ids, coords, dist, t, cap, uav, allow_ride,
+            origin,
+            destination,
+            ids,
+            coords,
+            dist,
+            t,
+            cap,
+            uav,
+            allow_ride,
             drive_time,
         )
 

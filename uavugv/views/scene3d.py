@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from ..model.files import write_text
+from ..model.legs import Mode
 from ..model.mission import Plan
 from .playback import state_at
 
@@ -91,20 +92,37 @@ def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
     altitude
         Height at which flights are drawn, km. Default 1.
     """
-    s = plan.scenario
+    scene = server.scene
+    scene.set_up_direction("+z")
+    _frame(server, plan.scenario)
+    _draw_roads(scene, plan.scenario)
+    _draw_points(scene, plan)
+    _draw_stops(scene, plan)
+    _draw_routes(scene, plan, altitude)
+    uav_marker = scene.add_icosphere(
+        "/vehicles/uav", radius=0.3, color=UAV_RGB
+    )
+    ugv_marker = scene.add_box(
+        "/vehicles/ugv", color=UGV_RGB, dimensions=(0.6, 0.4, 0.08)
+    )
+    handles = PlanScene(plan, uav_marker, ugv_marker, altitude)
+    handles.set_time(0.0)
+    return handles
+
+
+def _frame(server, s) -> None:
+    """The ground grid under the scenario, and the camera on it."""
     pts = s.points / 1000
     depot = np.asarray(s.depot) / 1000
     allxy = np.vstack([pts, depot[None]]) if len(pts) else depot[None]
     lo, hi = allxy.min(axis=0), allxy.max(axis=0)
     center = (lo + hi) / 2
     size = float(max(hi - lo)) + 4
-    scene = server.scene
-    scene.set_up_direction("+z")
     camera = server.initial_camera
     camera.look_at = (*center, 0.0)
     camera.position = (center[0], center[1] - 0.75 * size, 0.55 * size)
     camera.far = 20 * size
-    scene.add_grid(
+    server.scene.add_grid(
         "/ground",
         width=size,
         height=size,
@@ -112,21 +130,33 @@ def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
         section_size=5.0,
         position=(*center, 0.0),
     )
-    if s.road is not None:
-        nodes = s.road.nodes / 1000
-        segs = np.stack(
-            [
-                np.c_[nodes[s.road.edges[:, 0]], np.zeros(len(s.road.edges))],
-                np.c_[nodes[s.road.edges[:, 1]], np.zeros(len(s.road.edges))],
-            ],
-            axis=1,
-        )
-        if len(segs):
-            scene.add_line_segments("/roads", segs, ROAD_RGB, thickness=0.08)
+
+
+def _draw_roads(scene, s) -> None:
+    if s.road is None or not len(s.road.edges):
+        return
+    nodes = s.road.nodes / 1000
+    ground = np.zeros(len(s.road.edges))
+    segs = np.stack(
+        [
+            np.c_[nodes[s.road.edges[:, 0]], ground],
+            np.c_[nodes[s.road.edges[:, 1]], ground],
+        ],
+        axis=1,
+    )
+    scene.add_line_segments("/roads", segs, ROAD_RGB, thickness=0.08)
+
+
+def _draw_points(scene, plan: Plan) -> None:
+    """The points, coloured by the vehicle that visits them, and the
+    depot."""
+    s = plan.scenario
+    pts = s.points / 1000
     if len(pts):
-        by = plan.visited_by()
         palette = {0: POINT_RGB, 1: UAV_RGB, 2: UGV_RGB, 3: BOTH_RGB}
-        colours = np.array([palette[int(b)] for b in by], dtype=np.uint8)
+        colours = np.array(
+            [palette[int(b)] for b in plan.visited_by()], dtype=np.uint8
+        )
         scene.add_point_cloud(
             "/points",
             np.c_[pts, np.full(len(pts), 0.02)],
@@ -138,9 +168,13 @@ def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
         "/depot",
         color=(20, 20, 20),
         dimensions=(0.5, 0.5, 0.3),
-        position=(*depot, 0.15),
+        position=(*(np.asarray(s.depot) / 1000), 0.15),
     )
     scene.add_label("/depot/label", "depot", position=(0, 0, 0.5))
+
+
+def _draw_stops(scene, plan: Plan) -> None:
+    """Refuel stops with their coverage circles and labels."""
     radius = plan.uav.coverage_radius / 1000
     for k, stop in enumerate(
         np.asarray(plan.stops).reshape(-1, 2) / 1000, start=1
@@ -155,13 +189,18 @@ def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
             thickness=0.04,
         )
         scene.add_label(f"/stops/{k}/label", f"stop {k}", position=(0, 0, 0.6))
-    drives = [leg for leg in plan.ugv_legs if leg.mode == "drive"]
+
+
+def _draw_routes(scene, plan: Plan, altitude: float) -> None:
+    """The UGV's route on the ground, the UAV's flights in the air (with
+    climbs and descents) and the recharge markers."""
+    drives = [leg for leg in plan.ugv_legs if leg.mode == Mode.DRIVE]
     if drives:
         segs = np.concatenate(
             [_segments(np.asarray(leg.path) / 1000, 0.01) for leg in drives]
         )
         scene.add_line_segments("/ugv_route", segs, UGV_RGB, thickness=0.12)
-    flights = [leg for leg in plan.uav_legs if leg.mode == "fly"]
+    flights = [leg for leg in plan.uav_legs if leg.mode == Mode.FLY]
     if flights:
         parts = []
         for leg in flights:
@@ -172,7 +211,7 @@ def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
         scene.add_line_segments(
             "/uav_flights", np.concatenate(parts), UAV_RGB, thickness=0.05
         )
-    recharges = [leg for leg in plan.uav_legs if leg.mode == "recharge"]
+    recharges = [leg for leg in plan.uav_legs if leg.mode == Mode.RECHARGE]
     for k, leg in enumerate(recharges, start=1):
         x, y = np.asarray(leg.start) / 1000
         scene.add_icosphere(
@@ -181,15 +220,6 @@ def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
             color=RECHARGE_RGB,
             position=(x, y, 0.35 + 0.02 * k),
         )
-    uav_marker = scene.add_icosphere(
-        "/vehicles/uav", radius=0.3, color=UAV_RGB
-    )
-    ugv_marker = scene.add_box(
-        "/vehicles/ugv", color=UGV_RGB, dimensions=(0.6, 0.4, 0.08)
-    )
-    handles = PlanScene(plan, uav_marker, ugv_marker, altitude)
-    handles.set_time(0.0)
-    return handles
 
 
 def _server(port: int | None):

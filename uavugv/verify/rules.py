@@ -1,193 +1,32 @@
-"""The plan checker: every rule of a feasible mission, from the plan file
-alone.
+"""The rules of a feasible mission, one function each.
 
-``verify(data)`` takes the contents of a ``uavugv-plan/1`` file (a dict, or
-a :class:`~uavugv.model.mission.Plan`) and returns a :class:`Report`
-naming each violation. It works in two steps: :func:`parse` reads the file
-into a :class:`PlanRecord` (or says why it cannot), then each rule of
-:data:`RULES` (a plain function ``rule(record) -> list[str]``) checks one
-thing and returns its violations. It shares no code with the planners
-beyond the metric formulas and the leg type, so a planner bug shows up here
-rather than being repeated.
-
-May import: :mod:`uavugv.model` and :mod:`uavugv.errors` only.
+Every rule takes a :class:`~uavugv.verify.record.PlanRecord` and returns
+the violations it finds, one line each, naming the leg (``uav_legs[4]``)
+or point; :data:`RULES` lists them in the order a report shows them.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from itertools import pairwise
 
-from .model.geometry import polyline_length
-from .model.legs import UAV_MODES, UGV_MODES, Leg, Metrics, Mode
-from .model.legs import compute_metrics as _metrics
-from .model.mission import FORMAT, Plan
-
-#: Tolerances: positions (m), times (s, plus a relative part), energy (J).
-POS_TOL = 1e-3
-TIME_TOL = 1e-6
-REL_TOL = 1e-9
-ENERGY_TOL = 1e-3
-#: A visit must lie within this distance of a path vertex ("within 1 m").
-VISIT_TOL = 1.0
-
-Point = tuple[float, float]
-
-
-@dataclass(frozen=True)
-class Report:
-    """What :func:`verify` found.
-
-    Attributes
-    ----------
-    violations
-        One line per broken rule, naming the leg (``uav_legs[4]``) or point.
-    metrics
-        The metrics recomputed from the legs (``None`` if unreadable).
-    """
-
-    violations: tuple[str, ...]
-    metrics: Metrics | None
-
-    @property
-    def ok(self) -> bool:
-        return not self.violations
-
-    def __str__(self) -> str:
-        if self.ok:
-            m = self.metrics
-            return (
-                f"valid: mission {m.mission_time / 60:.1f} min, energy "
-                f"{m.total_energy / 1e6:.2f} MJ"
-            )
-        head = f"{len(self.violations)} violation(s):"
-        return "\n".join([head, *(f"  - {v}" for v in self.violations)])
-
-
-@dataclass(frozen=True)
-class PlanRecord:
-    """A plan file as the verifier reads it: plain numbers and legs.
-
-    Attributes
-    ----------
-    depot, points
-        Where the mission starts and ends; the points to visit, m.
-    speed_a, power_a, capacity, reserve
-        The UAV: m/s, W, J, J.
-    recharge
-        The file's recharge object (``model`` and ``power`` or ``time``).
-    speed_g, power_g, idle_power
-        The UGV: m/s, W, W.
-    uav_legs, ugv_legs
-        The two timelines.
-    road_nodes, road_edges
-        The road network (empty on free terrain); edges in both directions.
-    claimed
-        The file's ``metrics`` object.
-    """
-
-    depot: Point
-    points: tuple[Point, ...]
-    speed_a: float
-    power_a: float
-    capacity: float
-    reserve: float
-    recharge: dict
-    speed_g: float
-    power_g: float
-    idle_power: float
-    uav_legs: tuple[Leg, ...]
-    ugv_legs: tuple[Leg, ...]
-    road_nodes: tuple[Point, ...]
-    road_edges: frozenset[tuple[int, int]]
-    claimed: dict
-
-    @property
-    def has_road(self) -> bool:
-        return bool(self.road_nodes)
-
-    def node_at(self, p) -> int | None:
-        """The road node at ``p``, if any."""
-        for k, q in enumerate(self.road_nodes):
-            if _close(p, q):
-                return k
-        return None
-
-    def metrics(self) -> Metrics:
-        """The metrics the legs give."""
-        return _metrics(
-            self.uav_legs,
-            self.ugv_legs,
-            self.power_a,
-            self.power_g,
-            self.idle_power,
-        )
-
-
-def _close(a, b, tol=POS_TOL) -> bool:
-    return math.hypot(a[0] - b[0], a[1] - b[1]) <= tol
-
-
-def _tclose(a: float, b: float) -> bool:
-    return abs(a - b) <= TIME_TOL + REL_TOL * max(abs(a), abs(b))
-
-
-def _finite(*values) -> bool:
-    return all(
-        isinstance(v, (int, float)) and math.isfinite(v) for v in values
-    )
-
-
-def _pair(p) -> Point:
-    x, y = p
-    return (float(x), float(y))
-
-
-def parse(data) -> PlanRecord | str:
-    """Read a plan file's contents into a :class:`PlanRecord`, or return
-    one line saying why it cannot be read."""
-    if isinstance(data, Plan):
-        data = data.to_dict()
-    if not isinstance(data, dict) or data.get("format") != FORMAT:
-        fmt = data.get("format") if isinstance(data, dict) else None
-        return f"format is {fmt!r}, not {FORMAT!r}"
-    try:
-        u, g = data["uav"], data["ugv"]
-        road = data.get("road") or {}
-        edges = set()
-        for i, j in road.get("edges", []):
-            edges.update({(int(i), int(j)), (int(j), int(i))})
-        return PlanRecord(
-            depot=_pair(data["depot"]),
-            points=tuple(_pair(p) for p in data["points"]),
-            speed_a=float(u["speed"]),
-            power_a=float(u["power"]),
-            capacity=float(u["capacity"]),
-            reserve=float(u.get("reserve", 0)),
-            recharge=dict(u["recharge"]),
-            speed_g=float(g["speed"]),
-            power_g=float(g["power"]),
-            idle_power=float(g.get("idle_power", 0.0)),
-            uav_legs=tuple(Leg.from_dict(x) for x in data["uav_legs"]),
-            ugv_legs=tuple(Leg.from_dict(x) for x in data["ugv_legs"]),
-            road_nodes=tuple(_pair(p) for p in road.get("nodes", [])),
-            road_edges=frozenset(edges),
-            claimed=dict(data.get("metrics") or {}),
-        )
-    except (KeyError, TypeError, ValueError, AttributeError) as exc:
-        return f"unreadable plan: {type(exc).__name__} {exc}"
-
-
-# Rules --------------------------------------------------------------------
-# Each takes a PlanRecord and returns the violations it finds.
+from ..model.geometry import polyline_length
+from ..model.legs import UAV_MODES, UGV_MODES, Leg, Mode
+from .record import (
+    ENERGY_TOL,
+    TIME_TOL,
+    VISIT_TOL,
+    PlanRecord,
+    close,
+    finite,
+    tclose,
+)
 
 
 def vehicles_rule(r: PlanRecord) -> list[str]:
     """Vehicle parameters are finite and positive; a known recharge model."""
     bad = []
-    if not _finite(
+    if not finite(
         *r.depot, r.speed_a, r.power_a, r.capacity, r.reserve, r.speed_g
     ):
         bad.append("depot or vehicle parameters are not finite numbers")
@@ -208,33 +47,33 @@ def _timeline(r: PlanRecord, name: str, legs, modes) -> list[str]:
         if leg.mode not in modes:
             shown = tuple(str(m) for m in modes)
             bad.append(f"{where}: mode {leg.mode!r} is not one of {shown}")
-        if not _finite(leg.t0, leg.t1) or leg.t1 < leg.t0 - TIME_TOL:
+        if not finite(leg.t0, leg.t1) or leg.t1 < leg.t0 - TIME_TOL:
             bad.append(f"{where}: ends ({leg.t1}) before it starts ({leg.t0})")
-        if not leg.path or not all(_finite(*p) for p in leg.path):
+        if not leg.path or not all(finite(*p) for p in leg.path):
             bad.append(f"{where}: empty or non-finite path")
             continue
         if k == 0:
-            if not _tclose(leg.t0, 0.0):
+            if not tclose(leg.t0, 0.0):
                 bad.append(f"{where}: starts at t = {leg.t0}, not 0")
-            if not _close(leg.start, r.depot):
+            if not close(leg.start, r.depot):
                 bad.append(
                     f"{where}: starts at {list(leg.start)}, not at the depot"
                 )
         else:
             prev = legs[k - 1]
-            if not _tclose(leg.t0, prev.t1):
+            if not tclose(leg.t0, prev.t1):
                 bad.append(
                     f"{where}: starts at t = {leg.t0:.6f} but the leg "
                     f"before ends at {prev.t1:.6f} (a gap or overlap)"
                 )
-            if prev.path and not _close(leg.start, prev.end):
+            if prev.path and not close(leg.start, prev.end):
                 bad.append(
                     f"{where}: starts at {list(leg.start)} but the leg "
                     f"before ends at {list(prev.end)} (a teleport)"
                 )
         if leg.mode in (Mode.WAIT, Mode.RECHARGE) and len(leg.path) != 1:
             bad.append(f"{where}: a stationary leg needs a one-point path")
-    if legs and legs[-1].path and not _close(legs[-1].end, r.depot):
+    if legs and legs[-1].path and not close(legs[-1].end, r.depot):
         bad.append(
             f"{name}: the last leg ends at {list(legs[-1].end)}, "
             "not at the depot"
@@ -263,7 +102,7 @@ def visits_rule(r: PlanRecord) -> list[str]:
                 if not 0 <= i < len(r.points):
                     bad.append(f"{name}[{k}]: visits unknown point {i}")
                 elif not any(
-                    _close(r.points[i], p, VISIT_TOL) for p in leg.path
+                    close(r.points[i], p, VISIT_TOL) for p in leg.path
                 ):
                     bad.append(
                         f"{name}[{k}]: visits point {i}, which is not on "
@@ -287,7 +126,7 @@ def drives_rule(r: PlanRecord) -> list[str]:
         where = f"ugv_legs[{k}]"
         length = polyline_length(leg.path)
         expected = length / r.speed_g
-        if not _tclose(leg.duration, expected):
+        if not tclose(leg.duration, expected):
             bad.append(
                 f"{where}: drives {length:.1f} m in {leg.duration:.3f} s, "
                 f"not at {r.speed_g} m/s ({expected:.3f} s)"
@@ -312,7 +151,7 @@ def _on_road(r: PlanRecord, where: str, leg: Leg) -> list[str]:
 def _fuelled(r: PlanRecord):
     """(index, leg) of the UAV legs with finite fuel figures."""
     for k, leg in enumerate(r.uav_legs):
-        if leg.fuel0 is not None and _finite(leg.fuel0, leg.fuel1):
+        if leg.fuel0 is not None and finite(leg.fuel0, leg.fuel1):
             yield k, leg
 
 
@@ -323,7 +162,7 @@ def fuel_rule(r: PlanRecord) -> list[str]:
     fuel_prev = None
     for k, leg in enumerate(r.uav_legs):
         where = f"uav_legs[{k}]"
-        if leg.fuel0 is None or not _finite(leg.fuel0, leg.fuel1):
+        if leg.fuel0 is None or not finite(leg.fuel0, leg.fuel1):
             bad.append(f"{where}: fuel0 and fuel1 are required numbers")
             continue
         if k == 0 and abs(leg.fuel0 - r.capacity) > ENERGY_TOL:
@@ -362,7 +201,7 @@ def flights_rule(r: PlanRecord) -> list[str]:
         where = f"uav_legs[{k}]"
         length = polyline_length(leg.path)
         expected = length / r.speed_a
-        if not _tclose(leg.duration, expected):
+        if not tclose(leg.duration, expected):
             bad.append(
                 f"{where}: flies {length:.1f} m in {leg.duration:.3f} s, "
                 f"not at {r.speed_a} m/s ({expected:.3f} s)"
@@ -380,18 +219,16 @@ def flights_rule(r: PlanRecord) -> list[str]:
 def _ride_matches(r: PlanRecord, leg: Leg) -> bool:
     """The ride's path and times are those of consecutive UGV legs."""
     ugv = r.ugv_legs
-    start = next(
-        (j for j, g in enumerate(ugv) if _tclose(g.t0, leg.t0)), None
-    )
+    start = next((j for j, g in enumerate(ugv) if tclose(g.t0, leg.t0)), None)
     if start is None:
         return False
     path: list = []
     for g in ugv[start:]:
         seg = list(g.path)
-        if path and _close(path[-1], seg[0]):
+        if path and close(path[-1], seg[0]):
             seg = seg[1:]
         path.extend(seg)
-        if _tclose(g.t1, leg.t1):
+        if tclose(g.t1, leg.t1):
             break
         if g.t1 > leg.t1 + TIME_TOL:
             return False
@@ -399,7 +236,7 @@ def _ride_matches(r: PlanRecord, leg: Leg) -> bool:
         return False
     ride = list(leg.path)
     return len(ride) == len(path) and all(
-        _close(a, b) for a, b in zip(ride, path)
+        close(a, b) for a, b in zip(ride, path)
     )
 
 
@@ -426,7 +263,7 @@ def _ugv_still_at(r: PlanRecord, place, t0, t1) -> bool:
     for leg in r.ugv_legs:
         if leg.t1 <= t0 + TIME_TOL or leg.t0 >= t1 - TIME_TOL:
             continue
-        if leg.mode != Mode.WAIT or not _close(leg.start, place):
+        if leg.mode != Mode.WAIT or not close(leg.start, place):
             return False
         covered = True
     return covered or t1 - t0 <= TIME_TOL
@@ -443,8 +280,7 @@ def recharges_rule(r: PlanRecord) -> list[str]:
         where = f"uav_legs[{k}]"
         place = leg.start
         if not (
-            _close(place, r.depot)
-            or _ugv_still_at(r, place, leg.t0, leg.t1)
+            close(place, r.depot) or _ugv_still_at(r, place, leg.t0, leg.t1)
         ):
             bad.append(
                 f"{where}: recharges at {list(place)} from "
@@ -482,8 +318,8 @@ def waits_rule(r: PlanRecord) -> list[str]:
             bad.append(f"{where}: fuel changes while waiting")
         place = leg.start
         if not (
-            _close(place, r.depot)
-            or any(_close(place, q) for q in stands)
+            close(place, r.depot)
+            or any(close(place, q) for q in stands)
             or _ugv_still_at(r, place, leg.t0, leg.t1)
         ):
             bad.append(
@@ -502,7 +338,7 @@ def metrics_rule(r: PlanRecord) -> list[str]:
             bad.append(f"metrics.{key} is missing")
             continue
         value, claimed = getattr(mine, key), r.claimed[key]
-        if not _finite(claimed) or abs(claimed - value) > (
+        if not finite(claimed) or abs(claimed - value) > (
             1e-6 * max(1.0, abs(value))
         ):
             bad.append(
@@ -511,10 +347,13 @@ def metrics_rule(r: PlanRecord) -> list[str]:
     return bad
 
 
-#: Every rule, in the order their violations are listed.
-RULES: tuple[Callable[[PlanRecord], list[str]], ...] = (
+#: Rules that need no legs: run first, on every plan.
+BASIC_RULES: tuple[Callable[[PlanRecord], list[str]], ...] = (
     vehicles_rule,
     timelines_rule,
+)
+#: Rules over the legs: run when both vehicles have some.
+LEG_RULES: tuple[Callable[[PlanRecord], list[str]], ...] = (
     visits_rule,
     drives_rule,
     fuel_rule,
@@ -524,28 +363,5 @@ RULES: tuple[Callable[[PlanRecord], list[str]], ...] = (
     waits_rule,
     metrics_rule,
 )
-
-
-def verify(data) -> Report:
-    """Check a plan against every rule of a feasible mission.
-
-    Parameters
-    ----------
-    data
-        The parsed JSON of a plan file, or a :class:`Plan`. Malformed
-        contents give a report naming the problem, never an exception.
-    """
-    record = parse(data)
-    if isinstance(record, str):
-        return Report((record,), None)
-    bad: list[str] = []
-    try:
-        bad += vehicles_rule(record)
-        bad += timelines_rule(record)
-        if not record.uav_legs or not record.ugv_legs:
-            return Report(tuple(bad), None)
-        for rule in RULES[2:]:
-            bad += rule(record)
-        return Report(tuple(bad), record.metrics())
-    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as e:
-        return Report((f"unreadable plan: {type(e).__name__} {e}",), None)
+#: Every rule, in the order their violations are listed.
+RULES = BASIC_RULES + LEG_RULES
