@@ -2,26 +2,16 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from uavugv import RoadNetwork, Scenario, verify
+from uavugv import RoadNetwork, Scenario
 
-SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-PEER = SHARED / "peer-scenarios"
-
-
-def assert_valid(plan):
-    """The plan passes the verifier and visits every point."""
-    report = verify(plan)
-    assert report.ok, str(report)
-    seen = set()
-    for leg in (*plan.uav_legs, *plan.ugv_legs):
-        seen.update(leg.visits)
-    assert seen == set(range(plan.scenario.n_points))
-    return report
+# The tests import their shared helpers as ``from helpers import ...``.
+sys.path.insert(0, str(Path(__file__).parent))
 
 
 @pytest.fixture

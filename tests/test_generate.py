@@ -3,8 +3,7 @@
 import numpy as np
 import pytest
 
-from uavugv import UAV
-from uavugv import free_scenario, road_scenario
+from uavugv import UAV, free_scenario, road_scenario
 from uavugv.model.scenario import farthest_distance, map_side
 
 

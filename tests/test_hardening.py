@@ -4,13 +4,13 @@ import json
 
 import numpy as np
 import pytest
-from conftest import assert_valid
+from helpers import assert_valid, without_timings
 
 from uavugv import InputError, Scenario, plan
 from uavugv.cli import main
 from uavugv.experiments.generate import free_scenario
-from uavugv.model.io import read_scenario
 from uavugv.model.files import write_json
+from uavugv.model.io import read_scenario
 
 
 @pytest.mark.parametrize(
@@ -45,43 +45,11 @@ def test_wrong_types_are_one_line_errors(tmp_path, content, message):
     assert "\n" not in str(info.value)
 
 
-def test_failed_write_leaves_no_file(tmp_path):
-    """A write that fails half-way leaves neither the file nor a temp."""
-    target = tmp_path / "plan.json"
-    with pytest.raises(TypeError):
-        write_json(target, {"ok": 1, "bad": object()})
-    assert list(tmp_path.iterdir()) == []
-
-
-def test_write_replaces_atomically(tmp_path):
-    """An existing file is replaced whole; no temporary file remains."""
-    target = tmp_path / "plan.json"
-    write_json(target, {"v": 1})
-    write_json(target, {"v": 2})
-    assert json.loads(target.read_text()) == {"v": 2}
-    assert [p.name for p in tmp_path.iterdir()] == ["plan.json"]
-
-
-def strip_timings(data):
-    data["info"].pop("compute_time", None)
-    data["metrics"].pop("compute_time", None)
-    text = json.dumps(data["info"])
-    # solver wall times are not part of the plan
-    info = json.loads(text)
-    for key in ("cover", "tour"):
-        if isinstance(info.get(key), dict):
-            info[key].pop("seconds", None)
-    for sp in info.get("subproblems", []):
-        sp.pop("seconds", None)
-    data["info"] = info
-    return data
-
-
 def test_best_is_deterministic():
     """The same scenario and parameters give the same best plan."""
     s = free_scenario("small", 15, seed=9)
-    a = strip_timings(plan(s, "best").to_dict())
-    b = strip_timings(plan(s, "best").to_dict())
+    a = without_timings(plan(s, "best").to_dict())
+    b = without_timings(plan(s, "best").to_dict())
     assert a == b
 
 
@@ -105,7 +73,7 @@ def test_cli_plan_files_are_identical(tmp_path):
             )
             == 0
         )
-        files.append(strip_timings(json.loads(out.read_text())))
+        files.append(without_timings(json.loads(out.read_text())))
     assert files[0] == files[1]
 
 

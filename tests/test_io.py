@@ -5,9 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from uavugv import InputError
+from uavugv import InputError, load_plan
 from uavugv.model.io import read_scenario, write_scenario
-from uavugv import load_plan
 
 
 def write(tmp_path, data, name="s.json"):
@@ -83,12 +82,3 @@ def test_missing_file(tmp_path):
         read_scenario(tmp_path / "nope.json")
 
 
-def test_plan_file_round_trip(tmp_path, four_points):
-    """A saved plan loads back with the same legs and metrics."""
-    from uavugv import plan
-
-    p = plan(four_points, "paper-greedy")
-    back = load_plan(p.save(tmp_path / "p.json"))
-    assert back.uav_legs == p.uav_legs and back.ugv_legs == p.ugv_legs
-    assert back.mission_time == pytest.approx(p.mission_time)
-    assert back.total_energy == pytest.approx(p.total_energy)

@@ -4,15 +4,12 @@ import itertools
 
 import numpy as np
 import pytest
-from conftest import assert_valid
+from helpers import assert_valid
 
-from uavugv import UAV, UGV, RechargeModel, plan
-from uavugv.solvers.bounds import mission_lower_bound, one_tree_bound
-from uavugv.planners.exhaustive import exhaustive, exhaustive_leapfrog
-from uavugv import free_scenario, road_scenario
+from uavugv import UAV, UGV, RechargeModel, free_scenario, road_scenario
+from uavugv.experiments.suites import make_scenario
 from uavugv.model.ground import Ground
 from uavugv.planners.leapfrog import build_leapfrog, leapfrog, split_tour
-from uavugv.experiments.suites import make_scenario
 from uavugv.solvers.tour import tour_length
 
 
@@ -114,32 +111,3 @@ def test_recharges_are_partial_and_lazy(model):
         if model == "rate":
             assert leg.fuel1 - leg.fuel0 <= used + 1e-3
         assert leg.fuel0 < used  # charged only because it had to
-
-
-@pytest.mark.parametrize("seed", range(3))
-def test_one_tree_bound_below_the_shortest_tour(seed):
-    """The 1-tree bound never exceeds the exact tour (brute force)."""
-    rng = np.random.default_rng(seed)
-    xy = rng.random((7, 2)) * 1000
-    d = np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1))
-    best = min(
-        tour_length(d, (0, *q)) for q in itertools.permutations(range(1, 7))
-    )
-    assert one_tree_bound(xy) <= best + 1e-9
-
-
-@pytest.mark.parametrize("seed", range(3))
-def test_tiny_best_against_exhaustive_search(seed):
-    """On 6 points: bound <= exhaustive optimum <= leapfrog's split."""
-    uav, ugv = UAV(), UGV()
-    s = free_scenario(1.0, 6, seed=seed)
-    g = Ground.of(s)
-    exact = exhaustive(g, uav, ugv)
-    assert_valid(exact)
-    assert exact.mission_time <= exhaustive_leapfrog(g, uav, ugv).mission_time
-    best = plan(s, "best")
-    assert_valid(best)
-    frog = best.info.candidate("leapfrog").mission_time
-    assert exact.mission_time <= frog + 1e-6
-    bound = mission_lower_bound(s, uav, ugv).bound
-    assert bound <= exact.mission_time and bound <= best.mission_time

@@ -1,7 +1,7 @@
 """The paper authors' own three scenarios (read from ../shared)."""
 
 import pytest
-from conftest import PEER, assert_valid
+from helpers import PEER, assert_valid
 
 from uavugv import plan
 from uavugv.model.io import read_scenario

@@ -3,7 +3,7 @@
 import json
 
 import numpy as np
-from conftest import assert_valid
+from helpers import assert_valid
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 

@@ -11,11 +11,11 @@ comparison. Regenerate, only on purpose, with
 from __future__ import annotations
 
 import json
-import math
 import sys
 from pathlib import Path
 
 import pytest
+from helpers import differences, without_timings
 
 import uavugv
 from uavugv import UAV, InfeasibleError, RechargeModel, read_scenario
@@ -23,46 +23,12 @@ from uavugv import UAV, InfeasibleError, RechargeModel, read_scenario
 HERE = Path(__file__).parent / "reference"
 SCENARIOS = ("free", "roadA", "roadB")
 RECHARGES = ("rate", "constant")
-#: Fields that hold wall times, which vary from run to run.
-TIMINGS = {"seconds", "compute_time"}
 
 
 def _plan(scenario_name: str, recharge: str, method: str):
     scenario = read_scenario(HERE / f"scenario-{scenario_name}.json")
     uav = UAV(recharge=RechargeModel(recharge))
     return uavugv.plan(scenario, method, uav=uav, time_limit=60)
-
-
-def _stripped(value):
-    if isinstance(value, dict):
-        return {
-            k: _stripped(v) for k, v in value.items() if k not in TIMINGS
-        }
-    if isinstance(value, list):
-        return [_stripped(v) for v in value]
-    return value
-
-
-def _differences(a, b, where="plan") -> list[str]:
-    """Where two JSON values differ (floats to 1e-12 relative)."""
-    if isinstance(a, dict) and isinstance(b, dict):
-        out = [f"{where}: keys {sorted(set(a) ^ set(b))}"] if a.keys() != (
-            b.keys()
-        ) else []
-        for k in a.keys() & b.keys():
-            out += _differences(a[k], b[k], f"{where}.{k}")
-        return out
-    if isinstance(a, list) and isinstance(b, list):
-        if len(a) != len(b):
-            return [f"{where}: {len(a)} items, reference {len(b)}"]
-        out = []
-        for k, (x, y) in enumerate(zip(a, b)):
-            out += _differences(x, y, f"{where}[{k}]")
-        return out
-    if isinstance(a, float) and isinstance(b, (int, float)):
-        same = math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-9)
-        return [] if same else [f"{where}: {a!r}, reference {b!r}"]
-    return [] if a == b else [f"{where}: {a!r}, reference {b!r}"]
 
 
 CASES = [
@@ -83,9 +49,10 @@ def test_plan_equals_reference(scenario, recharge, method):
         return
     plan = _plan(scenario, recharge, method)
     assert uavugv.verify(plan).ok
-    mine = _stripped(json.loads(json.dumps(plan.to_dict())))
-    reference = _stripped(json.loads((HERE / f"{stem}.json").read_text()))
-    diff = _differences(mine, reference)
+    mine = without_timings(json.loads(json.dumps(plan.to_dict())))
+    stored = json.loads((HERE / f"{stem}.json").read_text())
+    reference = without_timings(stored)
+    diff = differences(mine, reference)
     assert not diff, "\n".join(diff[:20])
 
 

@@ -4,7 +4,7 @@ import base64
 import socket
 
 import pytest
-from conftest import assert_valid
+from helpers import assert_valid
 
 from uavugv import plan
 from uavugv.experiments.generate import free_scenario

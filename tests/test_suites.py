@@ -5,8 +5,8 @@ from pathlib import Path
 
 import pytest
 
-from uavugv.model.io import scenario_to_dict
 from uavugv.experiments.suites import SCALES, make_scenario, scenario_name
+from uavugv.model.io import scenario_to_dict
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "scenarios"
 

@@ -4,7 +4,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-from conftest import assert_valid
+from helpers import assert_valid
 
 from uavugv.views.widgets import PlannerWidget
 

@@ -398,6 +398,7 @@ class PlanInfo:
             }
         if self.lower_bound is not None:
             out["lower_bound"] = self.lower_bound.to_dict()
+        if self.gap is not None:
             out["gap"] = self.gap
         if self.compute_time is not None:
             out["compute_time"] = self.compute_time
@@ -417,6 +418,8 @@ class PlanInfo:
         work = dict(rest)
         try:
             chosen = work.pop("chosen", None)
+            if not isinstance(chosen, (str, type(None))):
+                raise TypeError("chosen is not a method name")
             candidates = tuple(
                 Candidate(
                     str(m), float(c["mission_time"]), float(c["total_energy"])

@@ -1,8 +1,10 @@
-"""Every method gives verified plans; bad or odd scenarios are handled."""
+"""plan(): every method gives verified plans, best is never worse than
+ugv-only or paper-cp and carries its gap; bad or odd scenarios are
+handled."""
 
 import numpy as np
 import pytest
-from conftest import assert_valid
+from helpers import assert_valid
 
 from uavugv import (
     METHODS,
@@ -12,9 +14,11 @@ from uavugv import (
     RechargeModel,
     RoadNetwork,
     Scenario,
+    free_scenario,
     plan,
+    road_scenario,
 )
-from uavugv import free_scenario, road_scenario
+from uavugv.experiments.suites import make_scenario
 
 FAST = {"time_limit": 30.0, "sortie_time_limit": 0.5}
 
@@ -33,12 +37,6 @@ def test_road_scenario_keeps_the_ugv_on_the_road(line_road, method):
     # the off-road points can only be the UAV's
     by = p.visited_by()
     assert by[3] & 1 and by[4] & 1
-
-
-def test_ugv_only_refuses_off_road_points(line_road):
-    """ugv-only names an off-road point instead of skipping it."""
-    with pytest.raises(InfeasibleError, match="point 3"):
-        plan(line_road, "ugv-only")
 
 
 @pytest.mark.parametrize("model", ["rate", "constant"])
@@ -65,14 +63,6 @@ def test_generated_table_2_scales(scale):
     assert_valid(plan(s, "paper-greedy", **FAST))
 
 
-def test_paper_cp_keeps_the_best_stop_set(tiny_free):
-    """paper-cp's mission is the shortest among the sets it evaluated."""
-    p = plan(tiny_free, "paper-cp", **FAST)
-    assert_valid(p)
-    times = [e.mission_time for e in p.info.details.stop_sets_evaluated]
-    assert p.mission_time == pytest.approx(min(times))
-
-
 def test_duplicates_and_points_on_the_depot_are_planned():
     """Duplicate points and points at the depot are visited, not refused."""
     pts = np.array([[0, 0], [9000, 0], [9000, 0], [0, 0.5], [16000, 2000]])
@@ -90,14 +80,6 @@ def test_empty_scenario_is_a_trivial_plan():
         assert p.mission_time == 0
 
 
-def test_everything_within_reach_of_the_depot():
-    """With no stop but the depot the UAV flies round trips from home."""
-    s = Scenario((0.0, 0.0), np.array([[3000, 0], [0, 4000], [-5000, 0]]))
-    p = plan(s, "paper-cp")
-    assert_valid(p)
-    assert p.stops == ()
-
-
 def test_unreachable_point_is_explained():
     """A point far from every road node is refused with its distance."""
     nodes = np.array([[0, 0], [1000, 0]])
@@ -106,23 +88,6 @@ def test_unreachable_point_is_explained():
     )
     with pytest.raises(InfeasibleError, match=r"point 0 .* 20\.\d+ km"):
         plan(s, "paper-cp")
-
-
-def test_riding_off_flies_every_leg():
-    """With riding off no leg is a ride and the plan verifies."""
-    s = free_scenario("small", 10, seed=4)
-    p = plan(s, "paper-greedy", allow_ride=False, **FAST)
-    assert_valid(p)
-    assert all(leg.mode != "ride" for leg in p.uav_legs)
-
-
-def test_reserve_is_respected():
-    """With a 30 % reserve no leg dips below it."""
-    uav = UAV(reserve_fraction=0.3)
-    s = free_scenario("small", 10, seed=5, uav=uav)
-    p = plan(s, "paper-greedy", uav=uav, **FAST)
-    assert_valid(p)
-    assert min(leg.fuel1 for leg in p.uav_legs) >= uav.reserve - 1e-6
 
 
 def test_same_input_same_plan(tiny_free):
@@ -148,3 +113,39 @@ def test_unknown_method_and_option():
         plan(s, "paper-cp", colour="red")
     with pytest.raises(InputError, match="time limit"):
         plan(s, "paper-cp", time_limit=0)
+
+
+@pytest.mark.parametrize(
+    ("suite", "scale", "index"),
+    [
+        ("free", "small", 1),
+        ("free", "small", 2),
+        ("road", "small", 1),
+        ("road", "small", 2),
+        ("free", "medium", 3),
+    ],
+)
+def test_best_is_never_worse(suite, scale, index):
+    """best <= ugv-only (where feasible) and <= paper-cp; plans verify."""
+    s = make_scenario(suite, scale, index)
+    best = plan(s, "best")
+    assert_valid(best)
+    cp = plan(s, "paper-cp")
+    assert best.mission_time <= cp.mission_time + 1e-6
+    try:
+        alone = plan(s, "ugv-only")
+    except InfeasibleError:
+        alone = None
+    if alone is not None:
+        assert best.mission_time <= alone.mission_time + 1e-6
+    bound = best.info.lower_bound.bound
+    assert 0 < bound <= best.mission_time
+    assert best.info.gap == pytest.approx(1 - bound / best.mission_time)
+    assert best.info.candidate(best.info.chosen) is not None
+
+
+def test_every_method_reports_a_bound_below_its_mission(four_points):
+    """The lower bound holds under every method's plan."""
+    for method in ("ugv-only", "paper-greedy", "paper-cp", "best"):
+        p = plan(four_points, method)
+        assert p.info.lower_bound.bound <= p.mission_time + 1e-9

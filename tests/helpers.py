@@ -1,0 +1,64 @@
+"""Helpers shared by the tests (imported as ``from helpers import ...``;
+fixtures live in ``conftest.py``)."""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+from uavugv import verify
+
+#: The paper authors' own scenarios: where UAVUGV_PEER_SCENARIOS points, or
+#: ``shared/peer-scenarios`` beside the checkout. Tests that read them skip
+#: when they are absent.
+PEER = Path(
+    os.environ.get("UAVUGV_PEER_SCENARIOS")
+    or Path(__file__).resolve().parents[2] / "shared" / "peer-scenarios"
+)
+#: Fields of a plan file that hold wall times, which vary between runs.
+TIMINGS = frozenset({"seconds", "compute_time"})
+
+
+def assert_valid(plan):
+    """The plan passes the verifier and visits every point."""
+    report = verify(plan)
+    assert report.ok, str(report)
+    seen = set()
+    for leg in (*plan.uav_legs, *plan.ugv_legs):
+        seen.update(leg.visits)
+    assert seen == set(range(plan.scenario.n_points))
+    return report
+
+
+def without_timings(value):
+    """A plan file's contents with every wall-time field left out."""
+    if isinstance(value, dict):
+        return {
+            k: without_timings(v) for k, v in value.items() if k not in TIMINGS
+        }
+    if isinstance(value, list):
+        return [without_timings(v) for v in value]
+    return value
+
+
+def differences(a, b, where="plan") -> list[str]:
+    """Where two JSON values differ (floats to 1e-12 relative)."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        out = []
+        if a.keys() != b.keys():
+            out.append(f"{where}: keys {sorted(set(a) ^ set(b))} differ")
+        for k in a.keys() & b.keys():
+            out += differences(a[k], b[k], f"{where}.{k}")
+        return out
+    if isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            return [f"{where}: {len(a)} items, reference {len(b)}"]
+        out = []
+        for k, (x, y) in enumerate(zip(a, b)):
+            out += differences(x, y, f"{where}[{k}]")
+        return out
+    if isinstance(a, float) and isinstance(b, (int, float)):
+        same = math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-9)
+        return [] if same else [f"{where}: {a!r}, reference {b!r}"]
+    return [] if a == b else [f"{where}: {a!r}, reference {b!r}"]
