@@ -21,9 +21,7 @@ def test_free_terrain_sites_are_the_depot_and_the_points():
 def test_straight_drive_visits_the_points_it_passes():
     """Driving from the depot to (10 km, 0) passes the point at (4 km,
     0.5 m): it becomes a path vertex and a visit, in order."""
-    s = Scenario(
-        (0.0, 0.0), np.array([[10000, 0], [4000, 0.5], [5000, 3000]])
-    )
+    s = Scenario((0.0, 0.0), np.array([[10000, 0], [4000, 0.5], [5000, 3000]]))
     path, visits = Ground.of(s).drive(0, 1)
     assert visits == [1, 0]
     assert len(path) == 3

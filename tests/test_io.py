@@ -80,5 +80,3 @@ def test_missing_file(tmp_path):
     """A missing file is named."""
     with pytest.raises(InputError, match="no such file"):
         read_scenario(tmp_path / "nope.json")
-
-
