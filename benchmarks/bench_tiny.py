@@ -4,7 +4,8 @@ Usage: python benchmarks/bench_tiny.py [--seeds 10] [--points 6]
 
 For free-terrain scenarios of a few points (scale factor 1, so stops are
 needed), compares the mission time of ``best`` with the exhaustive optimum
-over every visiting order and split (:mod:`uavugv.planners.exhaustive`) and with the
+over every visiting order and split
+(:mod:`uavugv.planners.exhaustive`) and with the
 lower bound.
 """
 
@@ -12,10 +13,10 @@ import argparse
 import statistics
 
 from uavugv import UAV, UGV, plan
-from uavugv.solvers.bounds import mission_lower_bound
-from uavugv.planners.exhaustive import exhaustive
 from uavugv.experiments.generate import free_scenario
 from uavugv.model.ground import Ground
+from uavugv.planners.exhaustive import exhaustive
+from uavugv.solvers.bounds import mission_lower_bound
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--seeds", type=int, default=10)

@@ -9,7 +9,6 @@ from helpers import assert_valid, without_timings
 from uavugv import InputError, Scenario, plan
 from uavugv.cli import main
 from uavugv.experiments.generate import free_scenario
-from uavugv.model.files import write_json
 from uavugv.model.io import read_scenario
 
 

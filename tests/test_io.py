@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from uavugv import InputError, load_plan
+from uavugv import InputError
 from uavugv.model.io import read_scenario, write_scenario
 
 

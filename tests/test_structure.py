@@ -167,3 +167,16 @@ def test_every_module_has_a_test_module():
         if not (TESTS / f"test_{name}.py").exists():
             missing.append(str(path.relative_to(PACKAGE)))
     assert not missing, missing
+
+
+def test_lint_is_clean():
+    """ruff (with SLF: no private member used across modules) passes."""
+    pytest.importorskip("ruff")
+    root = PACKAGE.parent
+    out = subprocess.run(
+        [sys.executable, "-m", "ruff", "check", "uavugv", "tests"],
+        cwd=root,
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0, out.stdout + out.stderr

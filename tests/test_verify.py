@@ -6,6 +6,8 @@ import pytest
 
 from uavugv import plan, verify
 from uavugv.experiments.generate import free_scenario
+from uavugv.verify import RULES, PlanRecord, parse
+from uavugv.verify.rules import drives_rule
 
 
 @pytest.fixture(scope="module")
@@ -102,3 +104,61 @@ def test_garbage_never_raises(good):
             d[key] = rng.choice(junk)
         report = verify(d)
         assert isinstance(report.violations, tuple)
+
+
+#: The rule that must catch each corruption (and, alone, say why).
+RULE_OF = {
+    "teleport": "timelines_rule",
+    "below-reserve": "fuel_rule",
+    "recharge-alone": "recharges_rule",
+    "missing-visit": "visits_rule",
+    "ride-off-path": "rides_rule",
+    "wrong-metrics": "metrics_rule",
+    "too-fast": "flights_rule",
+    "overfull": "fuel_rule",
+}
+
+
+def test_every_rule_passes_a_good_plan(good):
+    """Each rule alone finds nothing wrong in a verified plan."""
+    record = parse(good)
+    assert isinstance(record, PlanRecord)
+    for rule in RULES:
+        assert rule(record) == [], rule.__name__
+
+
+@pytest.mark.parametrize("how", sorted(RULE_OF))
+def test_each_corruption_is_one_rules_finding(good, how):
+    """The rule in charge catches the corruption on its own, and the
+    verifier's report holds exactly what the rules say."""
+    record = parse(corrupt(good, how))
+    by_rule = {rule.__name__: rule(record) for rule in RULES}
+    assert by_rule[RULE_OF[how]], (how, by_rule)
+    found = [v for rule in RULES for v in by_rule[rule.__name__]]
+    assert list(verify(corrupt(good, how)).violations) == found
+
+
+def test_drives_off_the_road_are_caught():
+    """On a road network a drive through a place that is no node, or
+    between nodes no edge joins, is named."""
+    from uavugv import RoadNetwork, Scenario
+
+    nodes = [[0, 0], [1000, 0], [1000, 1000]]
+    road = RoadNetwork(nodes, [[0, 1], [1, 2]])
+    s = Scenario((0.0, 0.0), [[1000.0, 1000.0]], road)
+    d = plan(s, "ugv-only").to_dict()
+    assert verify(d).ok
+    shortcut = copy.deepcopy(d)
+    shortcut["road"]["edges"] = [[0, 1]]
+    assert any(
+        "which no edge joins" in v for v in drives_rule(parse(shortcut))
+    )
+    off = copy.deepcopy(d)
+    off["road"]["nodes"][1] = [900.0, 0.0]
+    assert any("no road node" in v for v in drives_rule(parse(off)))
+
+
+def test_unreadable_file_is_named_by_the_parser():
+    """parse() says why a file cannot be read instead of raising."""
+    assert parse({"format": "uavugv-plan/1"}).startswith("unreadable plan")
+    assert "not 'uavugv-plan/1'" in parse([1, 2])
