@@ -32,10 +32,9 @@ from ..solvers.setcover import (
     greedy_set_cover,
 )
 from ..solvers.sorties import SortiePlan, solve_sorties
-from ..solvers.tour import solve_tour
+from ..solvers.tour import TourResult, solve_tour
 from .options import Budget, PlannerOptions
 from .timeline import MissionBuilder
-from .ugv_only import tour_record
 
 
 def paper(
@@ -99,7 +98,7 @@ class _UgvPlan:
     drives: dict
     ugv_visited: set[int]
     subproblems: tuple[Subproblem, ...]
-    tour: object
+    tour: TourResult
 
 
 def _ugv_plan(ground, stops, cover, options, budget) -> _UgvPlan:
@@ -169,7 +168,7 @@ def paper_mission(
         ),
         stop_sites=tuple(int(s) for s in order),
         ugv_points=tuple(sorted(int(i) for i in ugv_plan.ugv_visited)),
-        tour=tour_record(ugv_plan.tour),
+        tour=ugv_plan.tour.record(),
         subproblems=tuple(report),
     )
     return builder.to_plan(scenario, method, details)

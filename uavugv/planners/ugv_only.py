@@ -9,7 +9,7 @@ from ..errors import InfeasibleError
 from ..model.geometry import points_at
 from ..model.ground import Ground
 from ..model.mission import Plan
-from ..model.records import TourRecord, UgvOnlyDetails
+from ..model.records import UgvOnlyDetails
 from ..model.vehicles import UAV, UGV
 from ..solvers.tour import solve_tour
 from .options import Budget, PlannerOptions
@@ -53,11 +53,4 @@ def ugv_only(
         if a != b:
             builder.ugv_drive(*ground.drive(a, b))
     builder.uav_wait_until(builder.ugv_time)
-    return builder.to_plan(
-        scenario, "ugv-only", UgvOnlyDetails(tour_record(tour))
-    )
-
-
-def tour_record(tour) -> TourRecord:
-    """The record of a solved tour."""
-    return TourRecord(tour.method, bool(tour.optimal), float(tour.seconds))
+    return builder.to_plan(scenario, "ugv-only", UgvOnlyDetails(tour.record()))

@@ -19,6 +19,7 @@ import numpy as np
 from ortools.constraint_solver import pywrapcp
 
 from ..errors import InputError
+from ..model.records import TourRecord
 from .routing import search_parameters
 
 
@@ -46,6 +47,10 @@ class TourResult:
     method: str
     optimal: bool
     seconds: float
+
+    def record(self) -> TourRecord:
+        """What a plan records of this tour."""
+        return TourRecord(self.method, bool(self.optimal), float(self.seconds))
 
 
 def tour_length(distances: np.ndarray, order) -> float:

@@ -11,7 +11,7 @@ from collections.abc import Callable
 from itertools import pairwise
 
 from ..model.geometry import polyline_length
-from ..model.legs import UAV_MODES, UGV_MODES, Leg, Mode
+from ..model.legs import STATIONARY, UAV_MODES, UGV_MODES, Leg, Mode
 from .record import (
     ENERGY_TOL,
     TIME_TOL,
@@ -71,7 +71,7 @@ def _timeline(r: PlanRecord, name: str, legs, modes) -> list[str]:
                     f"{where}: starts at {list(leg.start)} but the leg "
                     f"before ends at {list(prev.end)} (a teleport)"
                 )
-        if leg.mode in (Mode.WAIT, Mode.RECHARGE) and len(leg.path) != 1:
+        if leg.mode in STATIONARY and len(leg.path) != 1:
             bad.append(f"{where}: a stationary leg needs a one-point path")
     if legs and legs[-1].path and not close(legs[-1].end, r.depot):
         bad.append(
