@@ -2,7 +2,8 @@
 
 :func:`exhaustive_leapfrog` tries every visiting order of the points (n!
 orders; meant for n <= 8) and, for each, the best way of splitting it into
-UGV rendezvous and UAV flights (the exact split of :mod:`uavugv.leapfrog`).
+UGV rendezvous and UAV flights (the exact split of
+:mod:`uavugv.planners.leapfrog`).
 :func:`exhaustive_with_spans` (n <= 6) also lets a UAV flight span several
 UGV moves (the UGV stops at other points while the UAV is in the air).
 :func:`exhaustive` is the better of the two.
@@ -12,7 +13,8 @@ depot). The search is exact for the split objective (a full recharge after
 every flight, paid at landing); the plans are then built with lazy
 recharges, which can only shorten them, and the shortest built plan of a
 shortlist is returned. It is not the optimum over every plan MODEL.md
-allows; the lower bound of :mod:`uavugv.bounds` brackets that from below.
+allows; the lower bound of :mod:`uavugv.solvers.bounds` brackets that
+from below.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ import itertools
 import numpy as np
 
 from ..errors import InputError
+from ..model.geometry import polyline_length
 from ..model.ground import Ground
 from ..model.mission import Plan
 from ..model.records import SplitDetails
@@ -63,10 +66,10 @@ def exhaustive_leapfrog(
 
 
 def split_with_spans(ground: Ground, order, uav: UAV, ugv: UGV):
-    """Like :func:`uavugv.leapfrog.split_tour`, but a UAV flight may span
-    several UGV moves: between two rendezvous i < j the UGV may stop at any
-    subset S of the points in between that it can visit, while the UAV
-    flies the others. Exponential in the gap: for tiny scenarios only.
+    """Like :func:`uavugv.planners.leapfrog.split_tour`, but a UAV flight
+    may span several UGV moves: between two rendezvous i < j the UGV may
+    stop at any subset S of the points in between that it can visit, while
+    the UAV flies the others. Exponential in the gap: for tiny scenarios only.
 
     Returns (cost, legs) with legs (i, j, S) or ``None``.
     """
@@ -99,8 +102,7 @@ def split_with_spans(ground: Ground, order, uav: UAV, ugv: UGV):
                     if len(flown) == 2:
                         cost = drive
                     else:
-                        f = np.hypot(*np.diff(xy[flown], axis=0).T).sum()
-                        f /= uav.speed
+                        f = polyline_length(xy[flown]) / uav.speed
                         if uav.power * f > cap:
                             continue
                         cost = max(drive, f)

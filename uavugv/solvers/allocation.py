@@ -41,7 +41,8 @@ def allocate(
     stop_order
         Site indices of the stops in the UGV's order, the depot (0) first.
     cover
-        (n, K) coverage matrix (:func:`uavugv.setcover.coverage_matrix`).
+        (n, K) coverage matrix
+        (:func:`uavugv.solvers.setcover.coverage_matrix`).
     ugv_visited
         Ids of the points the UGV visits.
 

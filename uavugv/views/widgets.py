@@ -34,7 +34,7 @@ class PlannerWidget:
     time_limit
         Planning budget of each re-plan, s. Default 20 s.
     viewer
-        A :class:`uavugv.scene3d.PlanViewer` to refresh too, or ``None``.
+        A :class:`uavugv.views.scene3d.PlanViewer` to refresh too, or ``None``.
     """
 
     def __init__(
