@@ -299,7 +299,47 @@ class SplitDetails:
         )
 
 
-Details = PaperDetails | UgvOnlyDetails | SplitDetails
+@dataclass(frozen=True)
+class RendezvousDetails:
+    """A meet-anywhere mission (:mod:`uavugv.planners.rendezvous`).
+
+    Attributes
+    ----------
+    stops
+        Where the UAV landed on the UGV after each flight, in order, the
+        depot excluded: road nodes (of the split road) or places.
+    order
+        The giant tour: point ids in visiting order.
+    driven
+        The points the UGV visited itself; the UAV flew the others.
+    flights_planned
+        Flights the split asked for.
+    """
+
+    stops: tuple[Point, ...]
+    order: tuple[int, ...]
+    driven: tuple[int, ...]
+    flights_planned: int
+
+    def to_dict(self) -> dict:
+        return {
+            "stops": [list(p) for p in self.stops],
+            "tour": list(self.order),
+            "driven": list(self.driven),
+            "flights_planned": self.flights_planned,
+        }
+
+    @staticmethod
+    def from_dict(d: dict) -> RendezvousDetails:
+        return RendezvousDetails(
+            stops=tuple(_point(p) for p in d["stops"]),
+            order=_ints(d["tour"]),
+            driven=_ints(d["driven"]),
+            flights_planned=int(d["flights_planned"]),
+        )
+
+
+Details = PaperDetails | UgvOnlyDetails | SplitDetails | RendezvousDetails
 
 #: The keys of ``info`` each kind of details writes.
 _DETAIL_KEYS = {
@@ -312,6 +352,7 @@ _DETAIL_KEYS = {
     "stop_sets_evaluated",
     "legs",
     "flights_planned",
+    "driven",
 }
 
 
@@ -456,6 +497,8 @@ def _details_from(d: dict) -> Details | None:
     try:
         if "subproblems" in d:
             return PaperDetails.from_dict(d)
+        if "driven" in d:
+            return RendezvousDetails.from_dict(d)
         if isinstance(d.get("tour"), dict):
             return UgvOnlyDetails.from_dict(d)
         if isinstance(d.get("tour"), list) and "stops" in d:

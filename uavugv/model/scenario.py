@@ -6,8 +6,9 @@ Lengths are metres. A scenario is immutable; its arrays are read-only.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
+from itertools import pairwise
 
 import numpy as np
 
@@ -143,6 +144,36 @@ class RoadNetwork:
             "edges": self.edges.tolist(),
         }
 
+    def split(self, spacing: float) -> RoadNetwork:
+        """The same roads with every edge longer than ``spacing`` cut into
+        equal collinear pieces no longer than it.
+
+        The original nodes keep their indices; new nodes follow, edge by
+        edge. Every new edge lies on an edge of this network, so a UGV
+        driving the split network drives these roads (and may stand
+        between two of their nodes).
+        """
+        if not spacing > 0:
+            raise InputError(f"split spacing must be positive, got {spacing}")
+        nodes = [tuple(p) for p in self.nodes.tolist()]
+        edges = []
+        for i, j in self.edges.tolist():
+            a, b = np.asarray(nodes[i]), np.asarray(nodes[j])
+            pieces = max(1, math.ceil(float(np.hypot(*(b - a))) / spacing))
+            chain = [i]
+            for k in range(1, pieces):
+                nodes.append(tuple((a + (b - a) * k / pieces).tolist()))
+                chain.append(len(nodes) - 1)
+            chain.append(j)
+            edges += list(pairwise(chain))
+        return RoadNetwork(np.asarray(nodes), np.asarray(edges).reshape(-1, 2))
+
+    @property
+    def length(self) -> float:
+        """Total length of the edges, m."""
+        ends = self.nodes[self.edges]
+        return float(np.hypot(*(ends[:, 1] - ends[:, 0]).T).sum())
+
 
 @dataclass(frozen=True, eq=False)
 class Scenario:
@@ -179,6 +210,10 @@ class Scenario:
                     f"nearest road node ({node}) is {gap:.1f} m away; put "
                     "the depot on a road node"
                 )
+
+    def replace(self, **changes) -> Scenario:
+        """A copy with some fields changed (``road=...``)."""
+        return replace(self, **changes)
 
     @property
     def n_points(self) -> int:

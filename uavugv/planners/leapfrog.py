@@ -200,7 +200,7 @@ def build_leapfrog(
     return b.to_plan(s, method, details)
 
 
-def _road_first(
+def road_first_tour(
     ground: Ground,
     flown: np.ndarray,
     time_limit: float,
@@ -375,7 +375,7 @@ def leapfrog(
     if s.road is not None:
         for sorties in (False, True):
             tours.append(
-                _road_first(
+                road_first_tour(
                     ground, d, time_limit, tour.solution_limit, reach, sorties
                 )
             )

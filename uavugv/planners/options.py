@@ -24,6 +24,14 @@ by the step they steer, and loadable from a TOML file.
     neighbours = 8
     reach_fraction = 0.95
 
+    [rendezvous]             # the meet-anywhere search of best
+    split_spacing = 500
+    max_sites = 600
+    window = 60
+    keep_labels = 8
+    max_evals = 400
+    neighbours = 8
+
 ``PlannerOptions.from_file("planner.toml")`` reads it (``uavugv plan ...
 --config planner.toml``); fields it leaves out keep their defaults.
 """
@@ -155,11 +163,55 @@ class LeapfrogOptions:
             )
 
 
+@dataclass(frozen=True)
+class RendezvousOptions:
+    """The meet-anywhere search inside ``best``
+    (:mod:`uavugv.planners.rendezvous`).
+
+    Parameters
+    ----------
+    split_spacing
+        Road edges longer than this are split into equal pieces, m, so
+        that the UGV can stand between the scenario's nodes. Default 500 m.
+    max_sites
+        Most nodes the split road may have (the spacing widens to keep
+        within it; shortest paths are all-pairs). Default 600.
+    window
+        Most entries one leg may span. Default 60.
+    keep_labels
+        Non-dominated labels kept per rendezvous. Default 8.
+    max_evals
+        Split evaluations the local search may spend (a count, so plans
+        are deterministic). Default 400.
+    neighbours
+        Nearest points next to which a run of points may move. Default 8.
+    """
+
+    split_spacing: float = 500.0
+    max_sites: int = 600
+    window: int = 60
+    keep_labels: int = 8
+    max_evals: int = 400
+    neighbours: int = 8
+
+    def __post_init__(self) -> None:
+        _positive("rendezvous", "split_spacing", self.split_spacing)
+        for name in (
+            "max_sites",
+            "window",
+            "keep_labels",
+            "max_evals",
+            "neighbours",
+        ):
+            _whole("rendezvous", name, getattr(self, name))
+
+
 _GROUPS = {
     "cover": CoverOptions,
     "tour": TourOptions,
     "sortie": SortieOptions,
     "leapfrog": LeapfrogOptions,
+    "rendezvous": RendezvousOptions,
 }
 
 
@@ -176,7 +228,7 @@ class PlannerOptions:
         Default 120 s.
     allow_ride
         Whether the UAV may ride on the UGV. Default on.
-    cover, tour, sortie, leapfrog
+    cover, tour, sortie, leapfrog, rendezvous
         The parameters of each step; see their classes.
     """
 
@@ -186,6 +238,7 @@ class PlannerOptions:
     tour: TourOptions = field(default_factory=TourOptions)
     sortie: SortieOptions = field(default_factory=SortieOptions)
     leapfrog: LeapfrogOptions = field(default_factory=LeapfrogOptions)
+    rendezvous: RendezvousOptions = field(default_factory=RendezvousOptions)
 
     def __post_init__(self) -> None:
         _positive("", "time_limit", self.time_limit)
