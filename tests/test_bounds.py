@@ -10,7 +10,11 @@ from uavugv import UAV, UGV, Scenario, free_scenario
 from uavugv.model.geometry import distance_matrix
 from uavugv.model.ground import Ground
 from uavugv.planners.exhaustive import exhaustive
-from uavugv.solvers.bounds import mission_lower_bound, one_tree_bound
+from uavugv.solvers.bounds import (
+    held_karp_bound,
+    mission_lower_bound,
+    one_tree_bound,
+)
 from uavugv.solvers.tour import tour_length
 
 
@@ -49,3 +53,19 @@ def test_no_points_no_bound():
     """An empty scenario's bound is 0."""
     s = Scenario((0.0, 0.0), np.zeros((0, 2)))
     assert mission_lower_bound(s, UAV(), UGV()).bound == 0.0
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_held_karp_below_the_shortest_tour(seed):
+    """Held-Karp's ascent stays below the exact tour (brute force on 8
+    points) and is at least the plain 1-tree with the depot special."""
+    rng = np.random.default_rng(100 + seed)
+    xy = rng.random((8, 2)) * 5000
+    d = distance_matrix(xy)
+    exact = min(
+        tour_length(d, (0, *q)) for q in itertools.permutations(range(1, 8))
+    )
+    hk = held_karp_bound(xy)
+    assert hk <= exact + 1e-6
+    assert hk >= 0.95 * exact  # and close: what makes it worth it
+    assert hk >= held_karp_bound(xy, iterations=1) - 1e-9

@@ -374,9 +374,9 @@ def _reproduce_parser(sub) -> None:
     r.add_argument(
         "--suites",
         nargs="+",
-        choices=("free", "road", "peer"),
-        help="default: free road, and peer where the authors' scenarios "
-        "are found",
+        choices=("free", "road", "grid", "peer"),
+        help="default: free road grid, and peer where the authors' "
+        "scenarios are found",
     )
     r.add_argument("--scales", nargs="+", choices=("small", "medium", "large"))
     r.add_argument(
@@ -450,7 +450,7 @@ def build_parser() -> argparse.ArgumentParser:
     w = sub.add_parser(
         "suites",
         help="write the generated benchmark "
-        "suites (free and road, 3 scales x 10)",
+        "suites (free, road and grid, 3 scales x 10)",
     )
     w.add_argument("--out", default="data/scenarios", metavar="DIR")
     w.add_argument("--count", type=int, default=10)

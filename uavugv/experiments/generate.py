@@ -4,6 +4,10 @@
   in a square whose side follows from the scale factor (Eq. 20), the depot
   uniform in the same square, redrawn until the farthest point lies outside
   the UAV's coverage radius from the depot (paper, Design of experiments).
+- :func:`grid_scenario`: a Manhattan street grid (streets every
+  ``block`` metres, 3 km by default) on the map of the same scale factor,
+  the points scattered in the blocks, none on a street (at least 100 m
+  off, so at most half a block, 1.5 km, away).
 - :func:`road_scenario`: like the authors' reference code: three straight
   road branches p1-p2, p2-p3, p2-p4 with evenly spaced nodes, the depot at
   p1; type ``"A"``: the points are the road nodes; type ``"B"``: the road
@@ -67,6 +71,23 @@ def free_scenario(
         The UAV whose coverage radius sets the map size. Default UAV().
     """
     uav = uav or UAV()
+    side, n, label = _map(scale, n_points, uav)
+    rng = np.random.default_rng(seed)
+    for _ in range(10_000):
+        points = rng.uniform(0.0, side, size=(n, 2))
+        depot = tuple(rng.uniform(0.0, side, size=2))
+        s = Scenario(depot, points, name=name or f"free-{label}-{seed}")
+        if farthest_distance(s) > uav.coverage_radius:
+            return s
+    raise InputError(
+        f"could not place {n} points so that one lies outside the UAV's "
+        "coverage from the depot: use more points or a larger scale factor"
+    )
+
+
+def _map(scale, n_points, uav: UAV) -> tuple[float, int, str]:
+    """(map side, m; number of points; label) of a preset or a scale
+    factor (paper Eq. 20)."""
     if isinstance(scale, str):
         if scale not in FREE_PRESETS:
             raise InputError(
@@ -86,17 +107,7 @@ def free_scenario(
             f"scale factor {factor:g} gives a {side / 1000:.1f} km map that "
             "one stop covers whole: use a scale factor of at least 0.2"
         )
-    rng = np.random.default_rng(seed)
-    for _ in range(10_000):
-        points = rng.uniform(0.0, side, size=(n, 2))
-        depot = tuple(rng.uniform(0.0, side, size=2))
-        s = Scenario(depot, points, name=name or f"free-{label}-{seed}")
-        if farthest_distance(s) > uav.coverage_radius:
-            return s
-    raise InputError(
-        f"could not place {n} points so that one lies outside the UAV's "
-        "coverage from the depot: use more points or a larger scale factor"
-    )
+    return side, n, label
 
 
 def _branch(a, b, count: int) -> np.ndarray:
@@ -168,4 +179,72 @@ def road_scenario(
         points,
         road,
         name=name or f"road{kind}-{scale}-{seed}",
+    )
+
+
+def grid_scenario(
+    scale: str | float = "small",
+    n_points: int | None = None,
+    *,
+    seed: int = 0,
+    block: float = 3000.0,
+    uav: UAV | None = None,
+    name: str | None = None,
+) -> Scenario:
+    """A street-grid scenario: the UGV drives a Manhattan grid, every
+    point lies off the streets.
+
+    Parameters
+    ----------
+    scale
+        ``"small"``, ``"medium"``, ``"large"`` (scale factors 1.5, 3, 9,
+        with 30, 60, 100 points) or a scale factor.
+    n_points
+        Number of points. Default: the preset's, or 30.
+    seed
+        Random seed.
+    block
+        Street spacing, m (the map side is divided into whole blocks of
+        about this size). Default 3 km: no point is more than 1.5 km from
+        a street.
+    uav
+        The UAV whose coverage radius sets the map size. Default UAV().
+    """
+    uav = uav or UAV()
+    side, n, label = _map(scale, n_points, uav)
+    if not block > 0:
+        raise InputError(f"block must be positive, got {block!r}")
+    count = max(1, round(side / block))
+    step = side / count
+    lines = np.arange(count + 1) * step
+    gx, gy = np.meshgrid(lines, lines, indexing="ij")
+    nodes = np.c_[gx.ravel(), gy.ravel()]
+    index = np.arange(len(nodes)).reshape(count + 1, count + 1)
+    edges = np.vstack(
+        [
+            np.c_[index[:-1, :].ravel(), index[1:, :].ravel()],
+            np.c_[index[:, :-1].ravel(), index[:, 1:].ravel()],
+        ]
+    )
+    rng = np.random.default_rng(seed)
+    depot = nodes[int(rng.integers(len(nodes)))]
+    points = rng.uniform(0.0, side, size=(n, 2))
+    for _ in range(10_000):
+        # Keep every point at least 100 m off the nearest street.
+        off = np.minimum(
+            np.abs((points[:, 0] + step / 2) % step - step / 2),
+            np.abs((points[:, 1] + step / 2) % step - step / 2),
+        )
+        bad = off < 100.0
+        far = np.hypot(*(points - depot).T).max() > uav.coverage_radius
+        if not bad.any() and far:
+            break
+        points[bad] = rng.uniform(0.0, side, size=(int(bad.sum()), 2))
+        if not far:
+            depot = nodes[int(rng.integers(len(nodes)))]
+    return Scenario(
+        tuple(map(float, depot)),
+        points,
+        RoadNetwork(nodes, edges),
+        name=name or f"grid-{label}-{seed}",
     )

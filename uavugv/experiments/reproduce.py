@@ -24,7 +24,14 @@ from ..planners.api import METHODS, plan
 from ..solvers.bounds import mission_lower_bound
 from ..verify import verify
 from .report import best_table, compute_table, headline, paper_tables
-from .suites import SCALES, SUITES, load, peer_folder, suite_files
+from .suites import (
+    GENERATED,
+    SCALES,
+    SUITES,
+    load,
+    peer_folder,
+    suite_files,
+)
 
 COLUMNS = (
     "suite",
@@ -244,7 +251,7 @@ def build_tasks(
 
 def reproduce(
     *,
-    suites=("free", "road"),
+    suites=("free", "road", "grid"),
     scales=SCALES,
     count: int = 10,
     methods=METHODS,
@@ -390,9 +397,9 @@ def read_results(path) -> list[dict]:
 
 
 def default_suites() -> tuple[str, ...]:
-    """free and road, and peer where the authors' scenarios are found."""
+    """The generated suites, and peer where the authors' scenarios are."""
     return (
-        ("free", "road", "peer")
+        (*GENERATED, "peer")
         if (peer_folder() / "small.json").exists()
-        else ("free", "road")
+        else GENERATED
     )

@@ -1,4 +1,4 @@
-"""The benchmark suites: two suites of three scales x ten scenarios.
+"""The benchmark suites: three suites of three scales x ten scenarios.
 
 - ``free``: the paper's Table 2 (scale factors 1.5 / 3 / 9, i.e. 16 / 22 /
   39 km maps, with 30 / 60 / 100 points), free terrain.
@@ -6,6 +6,10 @@
   nodes per branch in 10 / 15 / 24 mile squares); scenarios with an odd
   number are type A (the points are the road nodes), even ones type B (plus
   points scattered off the road, which only the UAV can visit).
+- ``grid``: a Manhattan street grid (streets every 3 km) on the free
+  suite's maps (scale factors 1.5 / 3 / 9, 30 / 60 / 100 points), every
+  point scattered off the streets, up to 1.5 km away: only the UAV can
+  visit them, and the UGV can stop anywhere on a street.
 - ``peer``: the authors' own three scenarios, read from
   ``../shared/peer-scenarios/`` (not copied into the project).
 
@@ -20,9 +24,11 @@ from pathlib import Path
 from ..errors import InputError
 from ..model.io import read_scenario, write_scenario
 from ..model.scenario import Scenario
-from .generate import free_scenario, road_scenario
+from .generate import free_scenario, grid_scenario, road_scenario
 
-SUITES = ("free", "road", "peer")
+SUITES = ("free", "road", "grid", "peer")
+#: The suites the generator writes.
+GENERATED = ("free", "road", "grid")
 SCALES = ("small", "medium", "large")
 COUNT = 10
 
@@ -47,13 +53,17 @@ def make_scenario(suite: str, scale: str, index: int) -> Scenario:
     if suite == "road":
         kind = "A" if index % 2 else "B"
         return road_scenario(scale, kind, seed=seed, name=name)
-    raise InputError(f"suite {suite!r} is not generated: use free or road")
+    if suite == "grid":
+        return grid_scenario(scale, seed=seed, name=name)
+    raise InputError(
+        f"suite {suite!r} is not generated: use {', '.join(GENERATED)}"
+    )
 
 
 def write_suites(folder, count: int = COUNT) -> list[Path]:
-    """Write the free and road suites under ``folder``/{suite}/."""
+    """Write the generated suites under ``folder``/{suite}/."""
     out = []
-    for suite in ("free", "road"):
+    for suite in GENERATED:
         for scale in SCALES:
             for index in range(1, count + 1):
                 name = f"{scenario_name(scale, index)}.json"

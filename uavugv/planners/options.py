@@ -191,7 +191,7 @@ class RendezvousOptions:
     max_sites: int = 600
     window: int = 60
     keep_labels: int = 8
-    max_evals: int = 400
+    max_evals: int = 3000
     neighbours: int = 8
 
     def __post_init__(self) -> None:

@@ -329,46 +329,60 @@ def build(ctx: Context, sol: Solution, e: _Entries, legs) -> Plan:
     return b.to_plan(s, "rendezvous", details)
 
 
-def _moves(sol: Solution, near, can_drive):
-    """Neighbour solutions: hand an on-road point to the other vehicle,
-    then move a run of 1-3 points next to a near point (either way)."""
+def _moves_at(sol: Solution, i: int, near, can_drive):
+    """Neighbours that change the tour at position ``i``: hand its point
+    to the other vehicle, move a run of 1-3 points starting there next to
+    a near point (either way round), or reverse the stretch between it
+    and a near point (2-opt)."""
     order = list(sol.order)
-    for p in order:
-        if can_drive[p]:
-            yield Solution(sol.order, sol.driven ^ {p})
+    p = order[i]
+    if can_drive[p]:
+        yield Solution(sol.order, sol.driven ^ {p})
     for size in (1, 2, 3):
-        for i in range(len(order) - size + 1):
-            seg = order[i : i + size]
-            rest = order[:i] + order[i + size :]
-            where = {p: k for k, p in enumerate(rest)}
-            for q in near[seg[0]]:
-                if q not in where:
-                    continue
-                k = where[q]
-                for at, run in (
-                    (k, seg),
-                    (k + 1, seg),
-                    (k, seg[::-1]),
-                    (k + 1, seg[::-1]),
-                ):
+        if i + size > len(order):
+            break
+        seg = order[i : i + size]
+        rest = order[:i] + order[i + size :]
+        where = {q: k for k, q in enumerate(rest)}
+        for q in near[seg[0]]:
+            k = where.get(q)
+            if k is None:
+                continue
+            runs = (seg, seg[::-1]) if size > 1 else (seg,)
+            for at in (k, k + 1):
+                for run in runs:
                     yield Solution(
                         tuple(rest[:at] + run + rest[at:]), sol.driven
                     )
+    where = {q: k for k, q in enumerate(order)}
+    for q in near[p]:
+        k = where[q]
+        a, b = sorted((i, k))
+        if b - a > 1:
+            yield Solution(
+                tuple(
+                    order[: a + 1]
+                    + order[a + 1 : b + 1][::-1]
+                    + order[b + 1 :]
+                ),
+                sol.driven,
+            )
 
 
 def improve(ctx: Context, sol: Solution, found, *, deadline: float):
-    """First-improvement local search over :func:`_moves`, for at most
-    ``options.max_evals`` evaluations (and never past ``deadline``, a
-    ``time.perf_counter`` value, as a cap)."""
+    """First-improvement local search over :func:`_moves_at`, scanning
+    the tour's positions in turn, until a whole pass finds nothing or
+    ``options.max_evals`` evaluations are spent (never past ``deadline``,
+    a ``time.perf_counter`` value, as a cap)."""
     opts = ctx.options
+    n = len(sol.order)
     d = ctx.flown[1:, 1:]
     near = np.argsort(d, axis=1, kind="stable")[:, 1 : opts.neighbours + 1]
     near = near.tolist()
-    evals = 0
-    improved = True
-    while improved and evals < opts.max_evals:
+    evals, pos, idle = 0, 0, 0
+    while idle < n and evals < opts.max_evals:
         improved = False
-        for cand in _moves(sol, near, ctx.can_drive):
+        for cand in _moves_at(sol, pos % n, near, ctx.can_drive):
             evals += 1
             trial = evaluate(ctx, cand)
             if trial is not None and trial[0] < found[0] - 1e-6:
@@ -376,6 +390,8 @@ def improve(ctx: Context, sol: Solution, found, *, deadline: float):
                 break
             if evals >= opts.max_evals or time.perf_counter() > deadline:
                 return sol, found
+        idle = 0 if improved else idle + 1
+        pos += 1
     return sol, found
 
 

@@ -12,10 +12,11 @@ road). So T >= max over points of min(2 d / v_a, 2 d_g / v_g).
 **Tour.** Both vehicles' trajectories are closed walks from the depot, so
 their union is a connected Eulerian multigraph through the depot and every
 point: it contains a closed tour through all of them, of length at most
-L_a + L_g, hence L_a + L_g >= TSP* >= the 1-tree bound B (Held and Karp's
-1-tree: a minimum spanning tree of all nodes but one plus that node's two
-shortest edges, maximised over the node; Euclidean lengths, which road
-paths can only exceed). The UGV drives at most ``v_g T``. The UAV flies for
+L_a + L_g, hence L_a + L_g >= TSP* >= B, Held and Karp's bound
+(:func:`held_karp_bound`: minimum 1-trees, a spanning tree of all nodes but
+the depot plus the depot's two shortest edges, under node penalties raised
+by subgradient ascent; any penalties give a valid bound; Euclidean lengths,
+which road paths can only exceed). The UGV drives at most ``v_g T``. The UAV flies for
 ``tau_f`` and recharges for ``tau_r`` with ``tau_f + tau_r <= T`` (it cannot
 fly while recharging) and ``P tau_f <= F_u + rho tau_r`` (energy drawn is
 at most the usable charge plus what recharging put back at rate ``rho``:
@@ -57,6 +58,77 @@ def _mst_length(d: np.ndarray) -> float:
     return total
 
 
+def _one_tree(c: np.ndarray) -> tuple[float, np.ndarray]:
+    """Length and node degrees of the minimum 1-tree of cost matrix ``c``
+    (node 0 special: a spanning tree of the others plus node 0's two
+    cheapest edges). Costs may be negative."""
+    n = len(c)
+    deg = np.zeros(n, dtype=np.int64)
+    in_tree = np.zeros(n, dtype=bool)
+    in_tree[0] = True  # node 0 is left out of the tree
+    in_tree[1] = True
+    best = c[1].copy()
+    parent = np.ones(n, dtype=np.int64)
+    total = 0.0
+    for _ in range(n - 2):
+        masked = np.where(in_tree, np.inf, best)
+        k = int(np.argmin(masked))
+        total += float(masked[k])
+        deg[k] += 1
+        deg[parent[k]] += 1
+        in_tree[k] = True
+        closer = c[k] < best
+        best = np.where(closer, c[k], best)
+        parent = np.where(closer, k, parent)
+    two = np.argsort(c[0, 1:], kind="stable")[:2] + 1
+    total += float(c[0, two].sum())
+    deg[0] = 2
+    deg[two] += 1
+    return total, deg
+
+
+def held_karp_bound(xy: np.ndarray, iterations: int = 150) -> float:
+    """Held and Karp's bound on the shortest closed tour through ``xy``,
+    m: the 1-tree bound maximised over node penalties by subgradient
+    ascent.
+
+    For any penalties pi, the minimum 1-tree under costs c_ij + pi_i +
+    pi_j, less 2 sum(pi), is at most the shortest tour (a tour is a
+    1-tree, and every node of a tour has degree 2), so every iterate is a
+    valid bound and the best is returned; with pi = 0 it is the plain
+    1-tree bound with the depot (node 0) as the special node.
+    """
+    n = len(xy)
+    if n <= 2:
+        return 0.0 if n < 2 else 2 * float(distance_matrix(xy)[0, 1])
+    d = distance_matrix(xy)
+    # An upper bound on the tour (nearest neighbour) steers the steps.
+    left, at, upper = set(range(1, n)), 0, 0.0
+    while left:
+        nxt = min(left, key=lambda k: d[at, k])
+        upper += d[at, nxt]
+        left.remove(nxt)
+        at = nxt
+    upper += d[at, 0]
+    pi = np.zeros(n)
+    best, scale, stale = 0.0, 2.0, 0
+    for _ in range(iterations):
+        length, deg = _one_tree(d + pi[:, None] + pi[None, :])
+        bound = length - 2 * float(pi.sum())
+        if bound > best + 1e-9:
+            best, stale = bound, 0
+        else:
+            stale += 1
+            if stale >= 10:
+                scale, stale = scale / 2, 0
+        g = (deg - 2).astype(float)
+        norm = float(g @ g)
+        if norm == 0:  # the 1-tree is a tour: the bound is exact
+            break
+        pi += scale * max(upper - bound, 1e-9) / norm * g
+    return best
+
+
 def one_tree_bound(xy: np.ndarray) -> float:
     """Held-Karp 1-tree lower bound on the shortest closed tour, m."""
     n = len(xy)
@@ -91,12 +163,11 @@ def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
     by_road[ok] = 2 * ground.distances[0, ground.point_sites[ok]] / ugv.speed
     farthest = float(np.max(np.minimum(by_air, by_road)))
     xy = np.vstack([scenario.depot, scenario.points])
-    if len(xy) > 150:
-        # The 1-tree maximised over every node is cubic; above 150 nodes
-        # the plain spanning tree (a weaker valid bound) is used.
-        length = _mst_length(distance_matrix(xy))
-    else:
-        length = one_tree_bound(xy)
+    # Held-Karp's ascent, with fewer steps on big instances (each step is a
+    # spanning tree, quadratic in the nodes).
+    length = held_karp_bound(
+        xy, iterations=max(20, min(150, 15_000 // len(xy)))
+    )
     if uav.recharge.model == "rate":
         rho = uav.recharge.power
     else:
