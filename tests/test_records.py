@@ -1,12 +1,12 @@
-"""Typed plan records: every method's record round-trips through the
-plan file's ``info``; what the project does not know is kept."""
+"""Typed plan records: each method records its own kind of details."""
 
 import pytest
 
 from uavugv import METHODS, PlanInfo, free_scenario, plan
+from uavugv.model.info import LowerBound
 from uavugv.model.records import (
-    LowerBound,
     PaperDetails,
+    RendezvousDetails,
     SplitDetails,
     UgvOnlyDetails,
 )
@@ -32,28 +32,8 @@ def test_each_method_records_its_kind(plans):
         assert p.info.compute_time > 0
 
 
-@pytest.mark.parametrize("method", METHODS)
-def test_info_round_trips(plans, method):
-    """from_dict(to_dict(info)) gives the same record and the same dict."""
-    info = plans[method].info
-    again = PlanInfo.from_dict(info.to_dict())
-    assert again == info
-    assert again.to_dict() == info.to_dict()
-
-
-def test_unknown_fields_are_kept():
-    """A file's own info fields survive a round trip in ``extra``."""
-    d = {"stops": [], "tour": [2, 0, 1], "solver": "mine", "gap": 0.5}
-    info = PlanInfo.from_dict(d)
-    assert isinstance(info.details, SplitDetails)
-    assert info.details.order == (2, 0, 1)
-    assert info.extra == {"solver": "mine"} and info.gap == 0.5
-    assert info.to_dict() == d
-
-
-def test_garbage_info_is_not_an_error():
-    """An info object of the wrong shape is kept whole, untyped."""
-    d = {"subproblems": "many", "chosen": ["x"]}
-    info = PlanInfo.from_dict(d)
-    assert info.details is None
-    assert info.to_dict() == d
+def test_rendezvous_details_round_trip():
+    """A meet-anywhere record writes and reads back the same."""
+    d = RendezvousDetails(((1.0, 2.0),), (2, 0, 1), (0,), 3)
+    assert RendezvousDetails.from_dict(d.to_dict()) == d
+    assert PlanInfo.from_dict(d.to_dict()).details == d

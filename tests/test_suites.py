@@ -11,7 +11,7 @@ from uavugv.model.io import scenario_to_dict
 DATA = Path(__file__).resolve().parents[1] / "data" / "scenarios"
 
 
-@pytest.mark.parametrize("suite", ["free", "road"])
+@pytest.mark.parametrize("suite", ["free", "road", "grid"])
 @pytest.mark.parametrize("scale", SCALES)
 def test_committed_files_match_the_generator(suite, scale):
     """Each of the 10 files per scale equals a fresh generation."""
@@ -29,3 +29,20 @@ def test_road_suite_mixes_types():
     b = make_scenario("road", "small", 2)
     assert (a.point_nodes >= 0).all()
     assert (b.point_nodes < 0).any()
+
+
+def test_grid_suite_points_are_off_the_streets():
+    """Grid points lie 100 m to 1.5 km off the streets (none on them),
+    on the map of the free suite (the same scale factor)."""
+    from uavugv.solvers.bounds import _segment_distances as to_street
+
+    from uavugv import UAV
+    from uavugv.model.scenario import map_side
+
+    for scale, n, factor in (("small", 30, 1.5), ("medium", 60, 3.0)):
+        s = make_scenario("grid", scale, 3)
+        assert s.n_points == n and (s.point_nodes < 0).all()
+        d = to_street(s.points, s.road)
+        assert d.min() >= 100.0 and d.max() <= 1500.0 + 1e-6
+        side = map_side(factor, UAV().coverage_radius)
+        assert s.extent == pytest.approx(side)

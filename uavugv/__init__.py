@@ -22,6 +22,7 @@ from .errors import InputError as InputError
 from .experiments.generate import free_scenario as free_scenario
 from .experiments.generate import road_scenario as road_scenario
 from .model.ground import Ground as Ground
+from .model.info import PlanInfo as PlanInfo
 from .model.io import read_scenario as read_scenario
 from .model.io import write_scenario as write_scenario
 from .model.legs import Leg as Leg
@@ -29,7 +30,6 @@ from .model.legs import Metrics as Metrics
 from .model.legs import Mode as Mode
 from .model.mission import Plan as Plan
 from .model.mission import load_plan as load_plan
-from .model.records import PlanInfo as PlanInfo
 from .model.scenario import RoadNetwork as RoadNetwork
 from .model.scenario import Scenario as Scenario
 from .model.vehicles import UAV as UAV

@@ -12,8 +12,8 @@ import numpy as np
 
 from ..errors import InputError
 from .files import read_json, write_json
+from .info import PlanInfo
 from .legs import Leg, Metrics, Point, compute_metrics
-from .records import PlanInfo
 from .scenario import RoadNetwork, Scenario
 from .vehicles import UAV, UGV, RechargeModel
 

@@ -13,9 +13,9 @@ Methods:
     The baseline: the UGV drives a shortest tour through every point, the
     UAV stays at the depot.
 ``best`` (the default of ``uavugv plan``)
-    The shortest mission among ``ugv-only``, ``paper-cp`` and the leapfrog
-    planner (:mod:`uavugv.planners.leapfrog`): never worse than any of
-    them.
+    The shortest mission among ``ugv-only``, ``paper-cp``, the leapfrog
+    planner (:mod:`uavugv.planners.leapfrog`) and the meet-anywhere search
+    (:mod:`uavugv.planners.rendezvous`): never worse than any of them.
 
 Every plan carries a lower bound on the mission time
 (:mod:`uavugv.solvers.bounds`) and its gap, in ``plan.info``.
@@ -28,8 +28,8 @@ import time
 
 from ..errors import InfeasibleError, InputError
 from ..model.ground import Ground
+from ..model.info import Candidate
 from ..model.mission import Plan
-from ..model.records import Candidate
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
 from ..solvers.bounds import mission_lower_bound
@@ -37,6 +37,7 @@ from ..solvers.tour import clear_tour_cache
 from .leapfrog import leapfrog
 from .options import Budget, PlannerOptions
 from .paper import paper
+from .rendezvous import rendezvous
 from .ugv_only import ugv_only
 
 METHODS = ("ugv-only", "paper-greedy", "paper-cp", "best")
@@ -112,7 +113,8 @@ def plan(
 
 
 def _best(ground, uav, ugv, options, budget) -> Plan:
-    """The shortest of ugv-only, paper-cp and leapfrog (ties: energy)."""
+    """The shortest of ugv-only, paper-cp, leapfrog and the meet-anywhere
+    search (ties: energy)."""
     candidates = []
     # Off-road points: the UGV alone cannot serve this scenario.
     with contextlib.suppress(InfeasibleError):
@@ -132,6 +134,17 @@ def _best(ground, uav, ugv, options, budget) -> Plan:
     )
     if frog is not None:
         candidates.append(frog)
+    meet = rendezvous(
+        ground.scenario,
+        uav,
+        ugv,
+        time_limit=budget.cap(options.time_limit),
+        tour=options.tour,
+        options=options.rendezvous,
+        warm=() if frog is None else (frog.info.details.order,),
+    )
+    if meet is not None:
+        candidates.append(meet)
     if not candidates:
         raise InfeasibleError("no method found a plan for this scenario")
     chosen = min(

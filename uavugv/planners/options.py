@@ -29,8 +29,10 @@ by the step they steer, and loadable from a TOML file.
     max_sites = 600
     window = 60
     keep_labels = 8
-    max_evals = 400
+    max_evals = 6000
+    max_work = 400000
     neighbours = 8
+    free_meets = false
 
 ``PlannerOptions.from_file("planner.toml")`` reads it (``uavugv plan ...
 --config planner.toml``); fields it leaves out keep their defaults.
@@ -182,17 +184,26 @@ class RendezvousOptions:
         Non-dominated labels kept per rendezvous. Default 8.
     max_evals
         Split evaluations the local search may spend (a count, so plans
-        are deterministic). Default 400.
+        are deterministic). Default 6000.
+    max_work
+        A cap on evaluations times entries (each evaluation costs about
+        its number of entries): big scenarios get fewer evaluations, so
+        that a plan stays within about a minute. Default 400 000.
     neighbours
         Nearest points next to which a run of points may move. Default 8.
+    free_meets
+        In free terrain, also meet between points (on the UAV's way, near
+        a smoothed tour), not only at points. Default on.
     """
 
     split_spacing: float = 500.0
     max_sites: int = 600
     window: int = 60
     keep_labels: int = 8
-    max_evals: int = 3000
+    max_evals: int = 6000
+    max_work: int = 400_000
     neighbours: int = 8
+    free_meets: bool = False
 
     def __post_init__(self) -> None:
         _positive("rendezvous", "split_spacing", self.split_spacing)
@@ -204,6 +215,11 @@ class RendezvousOptions:
             "neighbours",
         ):
             _whole("rendezvous", name, getattr(self, name))
+        if not isinstance(self.free_meets, bool):
+            raise InputError(
+                f"rendezvous free_meets must be true or false, got "
+                f"{self.free_meets!r}"
+            )
 
 
 _GROUPS = {

@@ -26,270 +26,31 @@ fixed number of evaluations (a count, so plans are deterministic).
 
 from __future__ import annotations
 
-import math
 import time
-from dataclasses import dataclass
 from itertools import pairwise
 
 import numpy as np
 
-from ..model.geometry import distance_matrix, points_at
-from ..model.ground import Ground
+from ..model.geometry import points_at
 from ..model.mission import Plan
 from ..model.records import RendezvousDetails
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
 from ..solvers.tour import solve_tour
 from .leapfrog import road_first_tour
+from .meetings import (
+    UAV_POINT,
+    UGV_POINT,
+    Context,
+    Entries,
+    Solution,
+    evaluate,
+)
 from .options import RendezvousOptions, TourOptions
 from .timeline import MissionBuilder
 
-#: Entry kinds: a point the UAV flies over, a point the UGV drives to, a
-#: place where they may only meet.
-UAV_POINT, UGV_POINT, MEET = 0, 1, 2
-#: Energy margin kept when checking that a flight fits, J (rounding).
-_MARGIN = 1e-6
 
-
-@dataclass(frozen=True)
-class Solution:
-    """A giant tour and the points the UGV visits itself.
-
-    Attributes
-    ----------
-    order
-        Every point id once, in visiting order.
-    driven
-        Points the UGV visits (each on its road, or anywhere in free
-        terrain); the UAV flies over the others.
-    """
-
-    order: tuple[int, ...]
-    driven: frozenset[int]
-
-
-@dataclass(frozen=True)
-class _Entries:
-    """A solution as the split reads it: ``xy``, ``site`` (-1 where the
-    UGV cannot stand), ``kind`` and ``point`` (-1 for the depot and
-    meeting places) of each entry, the depot first and last."""
-
-    xy: list[tuple[float, float]]
-    site: list[int]
-    kind: list[int]
-    point: list[int]
-
-
-class Context:
-    """What the split needs of a scenario, computed once.
-
-    Parameters
-    ----------
-    scenario
-        The scenario; on a road network its road is split every
-        ``options.split_spacing`` metres (longer edges into equal pieces)
-        so that the UGV can stand between the scenario's nodes.
-    uav, ugv, options
-        The vehicles and the search's parameters.
-    """
-
-    def __init__(
-        self,
-        scenario: Scenario,
-        uav: UAV,
-        ugv: UGV,
-        options: RendezvousOptions,
-    ) -> None:
-        if scenario.road is not None:
-            scenario = scenario.replace(
-                road=scenario.road.split(_spacing(scenario, options))
-            )
-        self.scenario = scenario
-        self.ground = Ground.of(scenario)
-        self.uav, self.ugv, self.options = uav, ugv, options
-        self.road = self.ground.distances.tolist()
-        xy = np.vstack([scenario.depot, scenario.points])
-        # Row 0 the depot, row p + 1 point p: distances to every site.
-        self.to_sites = distance_matrix(xy, self.ground.sites)
-        self.flown = distance_matrix(xy)
-        self.can_drive = self.ground.point_sites >= 0
-
-    def entries(self, sol: Solution) -> _Entries:
-        """The entries of ``sol``, with the best meeting place in every
-        gap next to a UAV point."""
-        g = self.ground
-        xy = [tuple(self.scenario.depot)]
-        site, kind, point = [0], [MEET], [-1]
-        rows = [0, *(p + 1 for p in sol.order), 0]
-        kinds = [
-            MEET,
-            *(UGV_POINT if p in sol.driven else UAV_POINT for p in sol.order),
-            MEET,
-        ]
-        sites = [0, *(int(g.point_sites[p]) for p in sol.order), 0]
-        detour = self.to_sites[rows[:-1]] + self.to_sites[rows[1:]]
-        best = np.argmin(detour, axis=1).tolist()
-        for k in range(1, len(rows)):
-            if UAV_POINT in (kinds[k - 1], kinds[k]):
-                s = best[k - 1]
-                if s not in (sites[k - 1], sites[k]):
-                    xy.append(tuple(map(float, g.sites[s])))
-                    site.append(s)
-                    kind.append(MEET)
-                    point.append(-1)
-            if k < len(rows) - 1:
-                p = sol.order[k - 1]
-                xy.append(tuple(map(float, self.scenario.points[p])))
-                site.append(sites[k])
-                kind.append(kinds[k])
-                point.append(p)
-        xy.append(tuple(self.scenario.depot))
-        site.append(0)
-        kind.append(MEET)
-        point.append(-1)
-        return _Entries(xy, site, kind, point)
-
-
-def _spacing(scenario: Scenario, options: RendezvousOptions) -> float:
-    """The split spacing, widened so the split road has at most
-    ``options.max_sites`` nodes (shortest paths are all-pairs)."""
-    road = scenario.road
-    room = max(1, options.max_sites - len(road.nodes))
-    return max(options.split_spacing, road.length / room)
-
-
-def _chains(e: _Entries, kind: int, hop):
-    """Prefix lengths along the entries of ``kind``: (cum, next, prev),
-    where cum[k] is the length from the first such entry to entry k (for
-    entries of that kind), next[k] the first such entry at or after k
-    (len if none) and prev[k] the last at or before k (-1 if none)."""
-    n = len(e.kind)
-    cum = [0.0] * n
-    nxt, prv = [n] * (n + 1), [-1] * n
-    last, total = -1, 0.0
-    for k in range(n):
-        if e.kind[k] == kind:
-            if last >= 0:
-                total += hop(last, k)
-            cum[k], last = total, k
-        prv[k] = last
-    for k in range(n - 1, -1, -1):
-        nxt[k] = k if e.kind[k] == kind else nxt[k + 1]
-    return cum, nxt, prv
-
-
-def _prune(labels, uav: UAV, keep: int):
-    """Non-dominated (time, fuel, ...) labels, fastest first (see
-    :func:`uavugv.planners.leapfrog.split_tour`)."""
-    rate = uav.recharge.model == "rate"
-    out = []
-    for lab in sorted(labels, key=lambda x: (x[0], -x[1])):
-        t, fuel = lab[0], lab[1]
-        if any(
-            f1 >= fuel - 1e-9
-            or (rate and t1 + (fuel - f1) / uav.recharge.power <= t + 1e-9)
-            for t1, f1, *_ in out
-        ):
-            continue
-        out.append(lab)
-        if len(out) >= keep:
-            break
-    return out
-
-
-def split(ctx: Context, e: _Entries):
-    """The fastest cut of the entries into legs (module docstring).
-
-    Returns
-    -------
-    (cost, legs) or None
-        The mission time, s, and the legs as (i, j) entry positions;
-        ``None`` if no cut is feasible.
-    """
-    uav, ugv, road = ctx.uav, ctx.ugv, ctx.road
-    xy, site, n = e.xy, e.site, len(e.xy)
-
-    def flown(a, b):
-        return math.hypot(xy[b][0] - xy[a][0], xy[b][1] - xy[a][1])
-
-    cum_a, next_a, prev_a = _chains(e, UAV_POINT, flown)
-    cum_g, next_g, prev_g = _chains(
-        e, UGV_POINT, lambda a, b: road[site[a]][site[b]]
-    )
-    reach = (uav.usable_energy - _MARGIN) / uav.power * uav.speed
-    cap = uav.usable_energy - _MARGIN
-    rate = uav.recharge.model == "rate"
-    window = ctx.options.window
-    rendezvous = [k for k in range(n) if site[k] >= 0]
-    front = {0: [(0.0, uav.capacity, None, None)]}
-    for jj in range(1, len(rendezvous)):
-        j = rendezvous[jj]
-        labels = []
-        for ii in range(jj - 1, -1, -1):
-            i = rendezvous[ii]
-            if j - i > window:
-                break
-            fa, la = next_a[i + 1], prev_a[j - 1]
-            has_a = fa < j
-            if has_a:
-                chain = cum_a[la] - cum_a[fa]
-                if chain > reach:
-                    break
-            if i not in front:
-                continue
-            fg, lg = next_g[i + 1], prev_g[j - 1]
-            has_g = fg < j
-            if not has_a:
-                if has_g:  # a ride through UGV points: legs between them
-                    continue
-                drive = road[site[i]][site[j]] / ugv.speed
-                labels += [
-                    (t + drive, f, i, lab)
-                    for lab in front[i]
-                    for t, f in [lab[:2]]
-                ]
-                continue
-            fly = (flown(i, fa) + chain + flown(la, j)) / uav.speed
-            need = uav.power * fly
-            if need > cap:
-                continue
-            if has_g:
-                d = road[site[i]][site[fg]] + cum_g[lg] - cum_g[fg]
-                d += road[site[lg]][site[j]]
-            else:
-                d = road[site[i]][site[j]]
-            busy = max(d / ugv.speed, fly)
-            for lab in front[i]:
-                t, fuel = lab[0], lab[1]
-                short = need - (fuel - uav.reserve)
-                charge, full = 0.0, fuel
-                if short > 0:
-                    charge = uav.recharge.duration(short)
-                    full = fuel + short if rate else uav.capacity
-                labels.append((t + charge + busy, full - need, i, lab))
-        if labels:
-            front[j] = _prune(labels, uav, ctx.options.keep_labels)
-    if n - 1 not in front:
-        return None
-    best = front[n - 1][0]
-    legs = []
-    j, lab = n - 1, best
-    while lab[3] is not None:
-        legs.append((lab[2], j))
-        j, lab = lab[2], lab[3]
-    return best[0], legs[::-1]
-
-
-def evaluate(ctx: Context, sol: Solution):
-    """(cost, entries, legs) of a solution, or ``None`` if infeasible."""
-    e = ctx.entries(sol)
-    found = split(ctx, e)
-    if found is None:
-        return None
-    return found[0], e, found[1]
-
-
-def build(ctx: Context, sol: Solution, e: _Entries, legs) -> Plan:
+def build(ctx: Context, sol: Solution, e: Entries, legs) -> Plan:
     """The timeline of a split solution, with lazy recharges."""
     s, g = ctx.scenario, ctx.ground
     b = MissionBuilder(s.depot, ctx.uav, ctx.ugv)
@@ -300,14 +61,18 @@ def build(ctx: Context, sol: Solution, e: _Entries, legs) -> Plan:
     for i, j in legs:
         inside = range(i + 1, j)
         flown = [k for k in inside if e.kind[k] == UAV_POINT]
-        way = [e.site[i]]
-        way += [e.site[k] for k in inside if e.kind[k] == UGV_POINT]
-        way.append(e.site[j])
+        way = [i, *(k for k in inside if e.kind[k] == UGV_POINT), j]
 
         def drive(way=way):
             for a, c in pairwise(way):
-                if a != c:
-                    b.ugv_drive(*g.drive(a, c))
+                if ctx.free:  # straight, visiting the point driven to
+                    seen = [e.point[c]] if e.point[c] >= 0 else []
+                    if e.xy[a] != e.xy[c]:
+                        b.ugv_drive([e.xy[a], e.xy[c]], seen)
+                    elif seen:
+                        b.ugv_visit_here(seen)
+                elif e.site[a] != e.site[c]:
+                    b.ugv_drive(*g.drive(e.site[a], e.site[c]))
 
         if not flown:
             t0 = b.ugv_time
@@ -371,24 +136,27 @@ def _moves_at(sol: Solution, i: int, near, can_drive):
 
 def improve(ctx: Context, sol: Solution, found, *, deadline: float):
     """First-improvement local search over :func:`_moves_at`, scanning
-    the tour's positions in turn, until a whole pass finds nothing or
-    ``options.max_evals`` evaluations are spent (never past ``deadline``,
-    a ``time.perf_counter`` value, as a cap)."""
+    the tour's positions in turn, until a whole pass finds nothing or the
+    evaluations are spent: ``options.max_evals``, fewer on big scenarios
+    (``options.max_work`` over the number of entries); never past
+    ``deadline``, a ``time.perf_counter`` value, as a cap."""
     opts = ctx.options
     n = len(sol.order)
     d = ctx.flown[1:, 1:]
     near = np.argsort(d, axis=1, kind="stable")[:, 1 : opts.neighbours + 1]
     near = near.tolist()
+    size = len(found[1].xy)
+    budget = min(opts.max_evals, max(1, opts.max_work // size))
     evals, pos, idle = 0, 0, 0
-    while idle < n and evals < opts.max_evals:
+    while idle < n and evals < budget:
         improved = False
         for cand in _moves_at(sol, pos % n, near, ctx.can_drive):
             evals += 1
-            trial = evaluate(ctx, cand)
+            trial = evaluate(ctx, cand, found)
             if trial is not None and trial[0] < found[0] - 1e-6:
                 sol, found, improved = cand, trial, True
                 break
-            if evals >= opts.max_evals or time.perf_counter() > deadline:
+            if evals >= budget or time.perf_counter() > deadline:
                 return sol, found
         idle = 0 if improved else idle + 1
         pos += 1
@@ -429,11 +197,14 @@ def rendezvous(
     time_limit: float,
     tour: TourOptions | None = None,
     options: RendezvousOptions | None = None,
+    warm: tuple[tuple[int, ...], ...] = (),
 ) -> Plan | None:
     """The meet-anywhere mission (module docstring), or ``None``.
 
     ``time_limit`` caps the whole search (each tour solver call and the
-    local search); ``tour`` gives the tour solver's solution limit.
+    local search); ``tour`` gives the tour solver's solution limit;
+    ``warm`` holds giant tours to start from as well (the leapfrog
+    planner's, so that this search starts where that one ended).
     """
     if scenario.n_points == 0:
         return None
@@ -442,7 +213,8 @@ def rendezvous(
     options = options or RendezvousOptions()
     ctx = Context(scenario, uav, ugv, options)
     best = None
-    for sol in starts(ctx, tour, time_limit):
+    warm_starts = (Solution(tuple(o), frozenset()) for o in warm)
+    for sol in (*warm_starts, *starts(ctx, tour, time_limit)):
         found = evaluate(ctx, sol)
         if found is not None and (best is None or found[0] < best[1][0]):
             best = (sol, found)

@@ -9,9 +9,10 @@ of the same shape.
 from __future__ import annotations
 
 from ..model.geometry import polyline_length
+from ..model.info import PlanInfo
 from ..model.legs import Leg, Mode, Point
 from ..model.mission import Plan
-from ..model.records import Details, PlanInfo
+from ..model.records import Details
 from ..model.vehicles import UAV, UGV
 
 

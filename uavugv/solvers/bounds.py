@@ -1,27 +1,42 @@
 """A valid lower bound on the mission time of any feasible plan.
 
-``mission_lower_bound(scenario, uav, ugv)`` is the larger of two bounds,
-each valid for every plan that MODEL.md calls feasible.
+``mission_lower_bound(scenario, uav, ugv)`` is the largest of three bounds,
+each valid for every feasible plan (both vehicles start and end at the
+depot, every point is visited, the UAV flies straight at ``v_a`` drawing
+``P``, recharges only landed, at most at rate ``rho``).
+
+Notation: ``F_u`` the UAV's usable energy, ``rho`` the recharge rate (the
+rate model's power; for the constant model capacity / time, since a
+recharge of at least that time puts back at most a full battery).
 
 **Farthest point.** Every point is visited by the UAV or by the UGV. The
 UAV needs at least ``2 d / v_a`` to reach a point at distance ``d`` from
-the depot and come back (flying straight, never faster); the UGV at least
-``2 d_g / v_g`` (``d_g`` its shortest driving distance; infinite off the
-road). So T >= max over points of min(2 d / v_a, 2 d_g / v_g).
+the depot and come back; the UGV at least ``2 d_g / v_g`` (``d_g`` its
+shortest driving distance; infinite off the road). So T >= max over
+points of min(2 d / v_a, 2 d_g / v_g).
+
+**UAV work.** If the UAV flies for ``tau_f`` in all, it recharges for at
+least ``tau_r >= (P tau_f - F_u) / rho`` (it starts full) and cannot fly
+while recharging, so ``T >= tau_f + max(0, (P tau_f - F_u) / rho)``. On a
+road network the points off the road only the UAV can visit: each lies on
+a stretch of the UAV's path that leaves the road and comes back, so two
+edges of that path meet at the point, each at least as long as the
+distance to the nearest other off-road point or to the road (the UGV can
+stand anywhere on an edge); an edge between two off-road points is
+counted from both ends, so half of each end's two shortest distances,
+summed over the off-road points, is at most the UAV's flown distance
+(:func:`off_road_flight`).
 
 **Tour.** Both vehicles' trajectories are closed walks from the depot, so
 their union is a connected Eulerian multigraph through the depot and every
 point: it contains a closed tour through all of them, of length at most
 L_a + L_g, hence L_a + L_g >= TSP* >= B, Held and Karp's bound
-(:func:`held_karp_bound`: minimum 1-trees, a spanning tree of all nodes but
-the depot plus the depot's two shortest edges, under node penalties raised
-by subgradient ascent; any penalties give a valid bound; Euclidean lengths,
-which road paths can only exceed). The UGV drives at most ``v_g T``. The UAV flies for
-``tau_f`` and recharges for ``tau_r`` with ``tau_f + tau_r <= T`` (it cannot
-fly while recharging) and ``P tau_f <= F_u + rho tau_r`` (energy drawn is
-at most the usable charge plus what recharging put back at rate ``rho``:
-the rate model's power, or for the constant model capacity / time, since a
-recharge of at least that time puts back at most a full battery). Hence
+(:func:`held_karp_bound`: minimum 1-trees, a spanning tree of all nodes
+but the depot plus the depot's two shortest edges, under node penalties
+raised by subgradient ascent; any penalties give a valid bound; Euclidean
+lengths, which road paths can only exceed). The UGV drives at most
+``v_g T``; the UAV flies ``tau_f`` with ``tau_f + tau_r <= T`` and
+``P tau_f <= F_u + rho tau_r``, hence
 ``tau_f <= (T + F_u / rho) / (1 + P / rho)`` and
 
     B <= v_g T + v_a (T + F_u / rho) / (1 + P / rho),
@@ -35,7 +50,7 @@ import numpy as np
 
 from ..model.geometry import distance_matrix
 from ..model.ground import Ground
-from ..model.records import LowerBound
+from ..model.info import LowerBound
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
 
@@ -145,16 +160,49 @@ def one_tree_bound(xy: np.ndarray) -> float:
     return best
 
 
+def _segment_distances(points: np.ndarray, road) -> np.ndarray:
+    """(n,) distance from each point to the nearest road edge, m."""
+    a = road.nodes[road.edges[:, 0]]
+    b = road.nodes[road.edges[:, 1]]
+    ab = b - a
+    length2 = np.maximum((ab * ab).sum(axis=1), 1e-12)
+    rel = points[:, None, :] - a[None, :, :]
+    t = np.clip((rel * ab[None]).sum(axis=2) / length2, 0.0, 1.0)
+    foot = a[None] + t[..., None] * ab[None]
+    gap = np.hypot(*(points[:, None, :] - foot).transpose(2, 0, 1))
+    if not len(road.edges):
+        gap = distance_matrix(points, road.nodes)
+    return gap.min(axis=1)
+
+
+def off_road_flight(scenario: Scenario) -> float:
+    """A lower bound on the UAV's flown distance, m: the points off the
+    road network need it (module docstring, "UAV work"); 0 on free
+    terrain."""
+    road = scenario.road
+    if road is None or scenario.n_points == 0:
+        return 0.0
+    off = scenario.points[scenario.point_nodes < 0]
+    if len(off) == 0:
+        return 0.0
+    to_road = _segment_distances(off, road)
+    near = distance_matrix(off)
+    np.fill_diagonal(near, np.inf)
+    options = np.column_stack([to_road, to_road, near])
+    two = np.sort(options, axis=1)[:, :2]
+    return float(two.sum() / 2)
+
+
 def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
     """Lower bounds on the mission time, s (module docstring).
 
     Returns
     -------
     LowerBound
-        ``farthest``, ``tour`` and ``bound`` (their maximum).
+        ``farthest``, ``work``, ``tour`` and ``bound`` (their maximum).
     """
     if scenario.n_points == 0:
-        return LowerBound(0.0, 0.0, 0.0)
+        return LowerBound(0.0, 0.0, 0.0, 0.0)
     ground = Ground.of(scenario)
     d = np.hypot(*(scenario.points - np.asarray(scenario.depot)).T)
     by_air = 2 * d / uav.speed
@@ -178,4 +226,7 @@ def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
         ugv.speed + uav.speed / share
     )
     tour = max(tour, 0.0)
-    return LowerBound(farthest, float(tour), max(farthest, float(tour)))
+    flight = off_road_flight(scenario) / uav.speed
+    work = flight + max(0.0, (p * flight - fu) / rho)
+    tour = float(tour)
+    return LowerBound(farthest, work, tour, max(farthest, work, tour))

@@ -1,0 +1,152 @@
+"""The meet-anywhere planner: an exact split (brute force), plans that
+verify on every terrain, the UGV on its roads, meeting places on the
+scenario's road, and at least as good as leapfrog from the same tour."""
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+from helpers import assert_valid
+
+from uavugv import UAV, UGV, RechargeModel, RoadNetwork, Scenario
+from uavugv.experiments.suites import make_scenario
+from uavugv.model.ground import Ground
+from uavugv.planners.leapfrog import leapfrog
+from uavugv.planners.meetings import (
+    MEET,
+    UAV_POINT,
+    Context,
+    Solution,
+    evaluate,
+    split,
+)
+from uavugv.planners.options import RendezvousOptions
+from uavugv.planners.rendezvous import build, rendezvous
+
+
+def _cost_of(ctx, e, legs):
+    """Mission time of explicit legs with lazy recharges, simulated apart
+    from the programme: each leg the UAV flies its points while the UGV
+    drives through its own, both meet at the leg's end."""
+    uav, ugv, road = ctx.uav, ctx.ugv, ctx.ground.distances
+    t, fuel = 0.0, uav.capacity
+    for i, j in legs:
+        inside = range(i + 1, j)
+        air = [e.xy[i], *(e.xy[k] for k in inside if e.kind[k] == UAV_POINT)]
+        air.append(e.xy[j])
+        way = [e.site[i], *(e.site[k] for k in inside if e.kind[k] == 1)]
+        way.append(e.site[j])
+        drive = sum(road[a, b] for a, b in itertools.pairwise(way))
+        drive /= ugv.speed
+        if len(air) == 2 and all(e.kind[k] == MEET for k in inside):
+            t += drive  # a ride
+            continue
+        if len(air) == 2:
+            return math.inf  # a ride through UGV points: not a leg
+        f = sum(math.dist(a, b) for a, b in itertools.pairwise(air))
+        f /= uav.speed
+        need = uav.power * f
+        if need > uav.usable_energy:
+            return math.inf
+        short = need - (fuel - uav.reserve)
+        if short > 0:
+            t += uav.recharge.duration(short)
+            rate = uav.recharge.model == "rate"
+            fuel = fuel + short if rate else uav.capacity
+        t += max(drive, f)
+        fuel -= need
+    return t
+
+
+def _line_road():
+    """A 12 km road with nodes every 3 km; points on it and off it."""
+    nodes = np.c_[np.linspace(0, 12000, 5), np.zeros(5)]
+    edges = np.c_[np.arange(4), np.arange(1, 5)]
+    points = np.array(
+        [[3000, 0], [4500, 2500], [6000, 0], [7500, -2000], [12000, 0]]
+    )
+    return Scenario((0.0, 0.0), points, RoadNetwork(nodes, edges))
+
+
+@pytest.mark.parametrize("model", ["rate", "constant"])
+@pytest.mark.parametrize("driven", [(), (0,), (0, 2), (0, 2, 4)])
+def test_split_is_optimal_by_brute_force(model, driven):
+    """The programme's cut is the best of every set of rendezvous, and its
+    cost is the built plan's mission time."""
+    uav = UAV(capacity=150_000.0, recharge=RechargeModel(model))
+    ctx = Context(_line_road(), uav, UGV(), RendezvousOptions(1500.0))
+    sol = Solution((0, 1, 2, 3, 4), frozenset(driven))
+    e = ctx.entries(sol)
+    cost, legs, _ = split(ctx, e)
+    plan = build(ctx, sol, e, legs)
+    assert_valid(plan)
+    assert plan.mission_time == pytest.approx(cost)
+    assert _cost_of(ctx, e, legs) == pytest.approx(cost)
+    inner = [k for k in range(1, len(e.xy) - 1) if e.site[k] >= 0]
+    best = math.inf
+    for mask in itertools.product([0, 1], repeat=len(inner)):
+        cut = [0, *(k for k, m in zip(inner, mask) if m), len(e.xy) - 1]
+        best = min(best, _cost_of(ctx, e, list(itertools.pairwise(cut))))
+    assert cost == pytest.approx(best)
+
+
+def test_meeting_places_are_on_the_road_between_nodes():
+    """With the road split every 500 m the UAV lands between the
+    scenario's nodes, and every split edge lies on a scenario edge."""
+    s = _line_road()
+    p = rendezvous(s, UAV(), UGV(), time_limit=20)
+    assert_valid(p)
+    split_road = p.scenario.road
+    assert len(split_road.nodes) > len(s.road.nodes)
+    assert split_road.length == pytest.approx(s.road.length)
+    for a, b in split_road.nodes[split_road.edges]:
+        assert abs(a[1]) < 1e-9 and abs(b[1]) < 1e-9  # on the x-axis road
+    original = {tuple(n) for n in s.road.nodes.tolist()}
+    drives = [leg for leg in p.ugv_legs if leg.mode == "drive"]
+    assert (
+        any(tuple(q) not in original for leg in drives for q in leg.path)
+        or len(drives) == 0
+    )
+
+
+@pytest.mark.parametrize(
+    ("suite", "scale", "index"),
+    [
+        ("road", "small", 2),
+        ("road", "small", 1),
+        ("grid", "small", 1),
+        ("free", "small", 3),
+    ],
+)
+def test_plans_verify_and_beat_leapfrog(suite, scale, index):
+    """On road (both types), grid and free terrain the plan verifies, the
+    UGV visits only points on its roads, and from leapfrog's tour the
+    search is never worse than leapfrog."""
+    s = make_scenario(suite, scale, index)
+    uav, ugv = UAV(), UGV()
+    frog = leapfrog(Ground.of(s), uav, ugv, time_limit=10)
+    warm = () if frog is None else (frog.info.details.order,)
+    p = rendezvous(s, uav, ugv, time_limit=60, warm=warm)
+    assert_valid(p)
+    if frog is not None:
+        assert p.mission_time <= frog.mission_time + 1e-6
+    driven = set(p.info.details.driven)
+    assert all(p.scenario.point_nodes[i] >= 0 for i in driven) or (
+        s.road is None
+    )
+
+
+def test_same_input_same_plan():
+    """Two runs give the same legs (the search is a count, not a clock)."""
+    s = make_scenario("road", "small", 4)
+    a = rendezvous(s, UAV(), UGV(), time_limit=60)
+    b = rendezvous(s, UAV(), UGV(), time_limit=60)
+    assert a.uav_legs == b.uav_legs and a.ugv_legs == b.ugv_legs
+
+
+def test_no_points_no_plan():
+    """An empty scenario has nothing to split."""
+    s = Scenario((0.0, 0.0), np.zeros((0, 2)))
+    assert rendezvous(s, UAV(), UGV(), time_limit=5) is None
+    assert evaluate is not None
