@@ -34,10 +34,9 @@ def test_road_suite_mixes_types():
 def test_grid_suite_points_are_off_the_streets():
     """Grid points lie 100 m to 1.5 km off the streets (none on them),
     on the map of the free suite (the same scale factor)."""
-    from uavugv.solvers.bounds import _segment_distances as to_street
-
     from uavugv import UAV
     from uavugv.model.scenario import map_side
+    from uavugv.solvers.bounds import distance_to_road as to_street
 
     for scale, n, factor in (("small", 30, 1.5), ("medium", 60, 3.0)):
         s = make_scenario("grid", scale, 3)

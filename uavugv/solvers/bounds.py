@@ -160,7 +160,7 @@ def one_tree_bound(xy: np.ndarray) -> float:
     return best
 
 
-def _segment_distances(points: np.ndarray, road) -> np.ndarray:
+def distance_to_road(points: np.ndarray, road) -> np.ndarray:
     """(n,) distance from each point to the nearest road edge, m."""
     a = road.nodes[road.edges[:, 0]]
     b = road.nodes[road.edges[:, 1]]
@@ -185,7 +185,7 @@ def off_road_flight(scenario: Scenario) -> float:
     off = scenario.points[scenario.point_nodes < 0]
     if len(off) == 0:
         return 0.0
-    to_road = _segment_distances(off, road)
+    to_road = distance_to_road(off, road)
     near = distance_matrix(off)
     np.fill_diagonal(near, np.inf)
     options = np.column_stack([to_road, to_road, near])
