@@ -149,3 +149,19 @@ def test_plan_writes_views(tmp_path):
     )
     assert code == 0
     assert html.exists() and png.exists()
+
+
+def test_generate_a_grid(tmp_path):
+    """``generate --grid`` writes a street grid whose points are all off
+    the streets; ``plan`` serves it with best and it verifies."""
+    from uavugv import read_scenario
+
+    path, out = tmp_path / "g.json", tmp_path / "p.json"
+    args = ["generate", "small", "--grid", "--points", "8", "--seed", "2"]
+    assert main([*args, "--out", str(path)]) == 0
+    s = read_scenario(path)
+    assert s.road is not None and (s.point_nodes < 0).all()
+    assert (
+        main(["plan", str(path), "--time-limit", "30", "--out", str(out)]) == 0
+    )
+    assert run("verify", str(out)).returncode == 0

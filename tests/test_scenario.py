@@ -63,3 +63,22 @@ def test_points_on_road_nodes_are_the_ugvs():
     assert s.point_nodes.tolist() == [1, -1]
     assert farthest_distance(s) == pytest.approx(1000.5)
     assert map_side(1.0, 1000.0) == pytest.approx(np.sqrt(np.pi) * 1000)
+
+
+def test_split_road_lies_on_the_road():
+    """Splitting every 400 m keeps the nodes, adds collinear ones, and
+    keeps the length and the shortest distances between old nodes."""
+    road = RoadNetwork([[0, 0], [1000, 0], [1000, 2000]], [[0, 1], [1, 2]])
+    split = road.split(400.0)
+    assert split.nodes[:3].tolist() == road.nodes.tolist()
+    assert len(split.nodes) == 3 + 2 + 4  # 1000 m in 3, 2000 m in 5 pieces
+    assert split.length == pytest.approx(road.length)
+    lengths = np.hypot(
+        *(split.nodes[split.edges[:, 1]] - split.nodes[split.edges[:, 0]]).T
+    )
+    assert lengths.max() <= 400.0 + 1e-9
+    assert split.distances[0, 2] == pytest.approx(road.distances[0, 2])
+    for x, y in split.nodes[3:]:
+        assert (y == 0 and 0 < x < 1000) or (x == 1000 and 0 < y < 2000)
+    with pytest.raises(InputError, match="spacing"):
+        road.split(0)

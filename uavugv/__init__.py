@@ -20,6 +20,7 @@ The names a user needs are re-exported here.
 from .errors import InfeasibleError as InfeasibleError
 from .errors import InputError as InputError
 from .experiments.generate import free_scenario as free_scenario
+from .experiments.generate import grid_scenario as grid_scenario
 from .experiments.generate import road_scenario as road_scenario
 from .model.ground import Ground as Ground
 from .model.info import PlanInfo as PlanInfo
@@ -40,6 +41,7 @@ from .planners.api import plan as plan
 from .planners.options import CoverOptions as CoverOptions
 from .planners.options import LeapfrogOptions as LeapfrogOptions
 from .planners.options import PlannerOptions as PlannerOptions
+from .planners.options import RendezvousOptions as RendezvousOptions
 from .planners.options import SortieOptions as SortieOptions
 from .planners.options import TourOptions as TourOptions
 from .verify import Report as Report

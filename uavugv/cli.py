@@ -11,7 +11,12 @@ import sys
 from pathlib import Path
 
 from .errors import InfeasibleError, InputError
-from .experiments.generate import FREE_PRESETS, free_scenario, road_scenario
+from .experiments.generate import (
+    FREE_PRESETS,
+    free_scenario,
+    grid_scenario,
+    road_scenario,
+)
 from .model.files import read_json
 from .model.io import read_scenario, write_scenario
 from .model.mission import Plan
@@ -186,14 +191,13 @@ def cmd_plan(args) -> int:
 
 
 def cmd_generate(args) -> int:
+    scale = args.scale if args.scale_factor is None else args.scale_factor
     if args.road:
         scenario = road_scenario(args.scale, args.road, seed=args.seed)
-    elif args.scale_factor is not None:
-        scenario = free_scenario(
-            args.scale_factor, args.points, seed=args.seed
-        )
+    elif args.grid:
+        scenario = grid_scenario(scale, args.points, seed=args.seed)
     else:
-        scenario = free_scenario(args.scale, args.points, seed=args.seed)
+        scenario = free_scenario(scale, args.points, seed=args.seed)
     write_scenario(scenario, args.out)
     print(f"{scenario.describe()}: written to {args.out}")
     return 0
@@ -360,6 +364,11 @@ def _generate_parser(sub) -> None:
         "--points", type=_positive(int), help="number of points (free terrain)"
     )
     _road(g, "a road scenario of this type")
+    g.add_argument(
+        "--grid",
+        action="store_true",
+        help="a street grid (streets every 3 km, every point off them)",
+    )
     _seed(g, "random seed (default 0)")
     g.add_argument("--out", required=True, metavar="SCENARIO.json")
     g.set_defaults(run=cmd_generate)

@@ -8,6 +8,9 @@
 - :mod:`~uavugv.planners.paper`: the paper's framework (Alg. 1-3).
 - :mod:`~uavugv.planners.ugv_only`: the UGV-alone baseline.
 - :mod:`~uavugv.planners.leapfrog`: the split giant tour of ``best``.
+- :mod:`~uavugv.planners.rendezvous`: the meet-anywhere search of
+  ``best`` (meeting places on split roads, flights spanning several UGV
+  moves); :mod:`~uavugv.planners.meetings`: its exact split.
 - :mod:`~uavugv.planners.exhaustive`: exhaustive search on tiny scenarios,
   to test the others against.
 
@@ -20,5 +23,6 @@ from .api import plan as plan
 from .options import CoverOptions as CoverOptions
 from .options import LeapfrogOptions as LeapfrogOptions
 from .options import PlannerOptions as PlannerOptions
+from .options import RendezvousOptions as RendezvousOptions
 from .options import SortieOptions as SortieOptions
 from .options import TourOptions as TourOptions
