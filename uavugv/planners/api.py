@@ -131,17 +131,23 @@ def _best(ground, uav, ugv, options, budget) -> Plan:
         time_limit=budget.cap(options.tour.time_limit),
         tour=options.tour,
         options=options.leapfrog,
+        deadline=budget.deadline,
     )
     if frog is not None:
         candidates.append(frog)
-    meet = rendezvous(
-        ground.scenario,
-        uav,
-        ugv,
-        time_limit=budget.cap(options.time_limit),
-        tour=options.tour,
-        options=options.rendezvous,
-        warm=() if frog is None else (frog.info.details.order,),
+    # With the budget spent, the candidates so far are the answer.
+    meet = (
+        None
+        if budget.left() <= 0
+        else rendezvous(
+            ground.scenario,
+            uav,
+            ugv,
+            time_limit=budget.cap(options.time_limit),
+            tour=options.tour,
+            options=options.rendezvous,
+            warm=() if frog is None else (frog.info.details.order,),
+        )
     )
     if meet is not None:
         candidates.append(meet)

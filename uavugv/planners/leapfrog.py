@@ -27,6 +27,9 @@ the split itself (:func:`improve_tour`).
 
 from __future__ import annotations
 
+import math
+import time
+
 import numpy as np
 
 from ..model.geometry import distance_matrix, points_at
@@ -286,6 +289,7 @@ def improve_tour(
     max_evals: int = 500,
     neighbours: int = 8,
     keep: int = 12,
+    deadline: float = math.inf,
 ):
     """Or-opt on the giant tour, judged by the split's mission time.
 
@@ -335,7 +339,9 @@ def improve_tour(
                             order, (cost, legs) = candidate, trial
                             improved = True
                             break
-                        if evals >= max_evals:
+                        if evals >= max_evals or (
+                            time.perf_counter() > deadline
+                        ):
                             break
                     if improved or evals >= max_evals:
                         break
@@ -354,11 +360,13 @@ def leapfrog(
     time_limit: float,
     tour: TourOptions | None = None,
     options: LeapfrogOptions | None = None,
+    deadline: float = math.inf,
 ) -> Plan | None:
     """The leapfrog mission (module docstring), or ``None`` if infeasible.
 
     ``time_limit`` caps each tour solver call, ``tour`` gives its solution
-    limit, ``options`` the search's own parameters.
+    limit, ``options`` the search's own parameters; past ``deadline`` (a
+    ``time.perf_counter`` value) the Or-opt search stops, as a cap.
     """
     s = ground.scenario
     if s.n_points == 0:
@@ -394,5 +402,6 @@ def leapfrog(
         max_evals=options.max_evals,
         neighbours=options.neighbours,
         keep=keep,
+        deadline=deadline,
     )
     return build_leapfrog(ground, order, legs, uav, ugv)
