@@ -7,7 +7,9 @@ import math
 import os
 from pathlib import Path
 
-from uavugv import verify
+import numpy as np
+
+from uavugv import RoadNetwork, Scenario, verify
 
 #: The paper authors' own scenarios: where UAVUGV_PEER_SCENARIOS points, or
 #: ``shared/peer-scenarios`` beside the checkout. Tests that read them skip
@@ -62,3 +64,14 @@ def differences(a, b, where="plan") -> list[str]:
         same = math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-9)
         return [] if same else [f"{where}: {a!r}, reference {b!r}"]
     return [] if a == b else [f"{where}: {a!r}, reference {b!r}"]
+
+
+def line_road() -> Scenario:
+    """A 12 km road with nodes every 3 km from the depot; points 0, 2 and
+    4 on it (3, 6 and 12 km), 1 and 3 off it (2.5 and 2 km away)."""
+    nodes = np.c_[np.linspace(0, 12000, 5), np.zeros(5)]
+    edges = np.c_[np.arange(4), np.arange(1, 5)]
+    points = np.array(
+        [[3000, 0], [4500, 2500], [6000, 0], [7500, -2000], [12000, 0]]
+    )
+    return Scenario((0.0, 0.0), points, RoadNetwork(nodes, edges))

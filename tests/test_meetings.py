@@ -2,8 +2,9 @@
 
 import numpy as np
 import pytest
+from helpers import line_road
 
-from uavugv import UAV, UGV, RoadNetwork, Scenario
+from uavugv import UAV, UGV, Scenario
 from uavugv.planners.meetings import (
     MEET,
     UAV_POINT,
@@ -14,20 +15,10 @@ from uavugv.planners.meetings import (
 from uavugv.planners.options import RendezvousOptions
 
 
-def _line_road():
-    """A 12 km road with nodes every 3 km; points on it and off it."""
-    nodes = np.c_[np.linspace(0, 12000, 5), np.zeros(5)]
-    edges = np.c_[np.arange(4), np.arange(1, 5)]
-    points = np.array(
-        [[3000, 0], [4500, 2500], [6000, 0], [7500, -2000], [12000, 0]]
-    )
-    return Scenario((0.0, 0.0), points, RoadNetwork(nodes, edges))
-
-
 def test_entries_put_a_meeting_place_next_to_uav_points():
     """Between two UAV points the meeting place is the road site that
     costs the UAV the least detour; none between two UGV points."""
-    ctx = Context(_line_road(), UAV(), UGV(), RendezvousOptions(500.0))
+    ctx = Context(line_road(), UAV(), UGV(), RendezvousOptions(500.0))
     e = ctx.entries(Solution((1, 3), frozenset()))
     kinds = e.kind
     assert kinds[0] == kinds[-1] == MEET

@@ -7,9 +7,9 @@ import math
 
 import numpy as np
 import pytest
-from helpers import assert_valid
+from helpers import assert_valid, line_road
 
-from uavugv import UAV, UGV, RechargeModel, RoadNetwork, Scenario
+from uavugv import UAV, UGV, RechargeModel, Scenario
 from uavugv.experiments.suites import make_scenario
 from uavugv.model.ground import Ground
 from uavugv.planners.leapfrog import leapfrog
@@ -59,23 +59,13 @@ def _cost_of(ctx, e, legs):
     return t
 
 
-def _line_road():
-    """A 12 km road with nodes every 3 km; points on it and off it."""
-    nodes = np.c_[np.linspace(0, 12000, 5), np.zeros(5)]
-    edges = np.c_[np.arange(4), np.arange(1, 5)]
-    points = np.array(
-        [[3000, 0], [4500, 2500], [6000, 0], [7500, -2000], [12000, 0]]
-    )
-    return Scenario((0.0, 0.0), points, RoadNetwork(nodes, edges))
-
-
 @pytest.mark.parametrize("model", ["rate", "constant"])
 @pytest.mark.parametrize("driven", [(), (0,), (0, 2), (0, 2, 4)])
 def test_split_is_optimal_by_brute_force(model, driven):
     """The programme's cut is the best of every set of rendezvous, and its
     cost is the built plan's mission time."""
     uav = UAV(capacity=150_000.0, recharge=RechargeModel(model))
-    ctx = Context(_line_road(), uav, UGV(), RendezvousOptions(1500.0))
+    ctx = Context(line_road(), uav, UGV(), RendezvousOptions(1500.0))
     sol = Solution((0, 1, 2, 3, 4), frozenset(driven))
     e = ctx.entries(sol)
     cost, legs, _ = split(ctx, e)
@@ -94,7 +84,7 @@ def test_split_is_optimal_by_brute_force(model, driven):
 def test_meeting_places_are_on_the_road_between_nodes():
     """With the road split every 500 m the UAV lands between the
     scenario's nodes, and every split edge lies on a scenario edge."""
-    s = _line_road()
+    s = line_road()
     p = rendezvous(s, UAV(), UGV(), time_limit=20)
     assert_valid(p)
     split_road = p.scenario.road

@@ -117,6 +117,18 @@ def visits_rule(r: PlanRecord) -> list[str]:
     return bad
 
 
+def _at_speed(where: str, leg: Leg, speed: float, verb: str) -> list[str]:
+    """The leg covers its path at ``speed`` (straight segments)."""
+    length = polyline_length(leg.path)
+    expected = length / speed
+    if tclose(leg.duration, expected):
+        return []
+    return [
+        f"{where}: {verb} {length:.1f} m in {leg.duration:.3f} s, "
+        f"not at {speed} m/s ({expected:.3f} s)"
+    ]
+
+
 def drives_rule(r: PlanRecord) -> list[str]:
     """The UGV drives at its speed, on a road network along its edges."""
     bad = []
@@ -124,13 +136,7 @@ def drives_rule(r: PlanRecord) -> list[str]:
         if leg.mode != Mode.DRIVE:
             continue
         where = f"ugv_legs[{k}]"
-        length = polyline_length(leg.path)
-        expected = length / r.speed_g
-        if not tclose(leg.duration, expected):
-            bad.append(
-                f"{where}: drives {length:.1f} m in {leg.duration:.3f} s, "
-                f"not at {r.speed_g} m/s ({expected:.3f} s)"
-            )
+        bad += _at_speed(where, leg, r.speed_g, "drives")
         if r.has_road:
             bad += _on_road(r, where, leg)
     return bad
@@ -199,13 +205,7 @@ def flights_rule(r: PlanRecord) -> list[str]:
         if leg.mode != Mode.FLY:
             continue
         where = f"uav_legs[{k}]"
-        length = polyline_length(leg.path)
-        expected = length / r.speed_a
-        if not tclose(leg.duration, expected):
-            bad.append(
-                f"{where}: flies {length:.1f} m in {leg.duration:.3f} s, "
-                f"not at {r.speed_a} m/s ({expected:.3f} s)"
-            )
+        bad += _at_speed(where, leg, r.speed_a, "flies")
         used = r.power_a * leg.duration
         if abs(leg.fuel0 - leg.fuel1 - used) > ENERGY_TOL + 1e-9 * used:
             bad.append(
