@@ -5,23 +5,28 @@ The leapfrog planner (:mod:`uavugv.planners.leapfrog`) meets only at task
 points and lets a flight span one UGV move. Here a solution is a giant
 tour through every point plus the set of points the UGV visits itself (on
 its road; in free terrain anywhere). The tour is read as a sequence of
-*entries*: the points, and between two consecutive points of which at
-least one is the UAV's a *virtual rendezvous*, the UGV site (any road
-node of the road network split every ``split_spacing`` metres, or any
-point in free terrain) where landing costs the UAV the least detour.
+*entries* (:mod:`uavugv.planners.meetings`): the points, and between two
+consecutive points of which at least one is the UAV's a *meeting place*:
+on a road, the node of the road split every ``split_spacing`` metres where
+landing costs the UAV the least detour; in free terrain, with
+``free_meets`` on, a point of the UAV's straight flight near a smoothed
+tour (off by default, the points themselves being meeting places there).
 
-An exact label-setting programme (:func:`split`) then cuts the entries
-into legs between two rendezvous i < j (entries with a UGV site): the
-UAV flies the UAV's points between them while the UGV drives through its
-own points between them, and both meet at j; whoever is first waits. A leg
-with no UAV point is a ride. The UAV recharges lazily at the start of a
-leg (only what the leg lacks, the UGV standing by). Labels are (time,
-fuel) pairs, so the programme's cost is exactly the mission time of the
-plan :func:`build` makes.
+An exact label-setting programme (:func:`~uavugv.planners.meetings.split`)
+then cuts the entries into legs between two entries where the UGV can
+stand, i < j: the UAV flies the UAV's points between them while the UGV
+drives through its own points between them, and both meet at j; whoever is
+first waits. A leg with no UAV point is a ride. The UAV recharges lazily at
+the start of a leg (only what the leg lacks, the UGV standing by). Labels
+are (time, fuel) pairs, so the programme's cost is exactly the mission
+time of the plan :func:`build` makes.
 
-A local search (:func:`improve`) moves runs of 1-3 points (Or-opt) and
-hands on-road points between the vehicles, judged by the split, for a
-fixed number of evaluations (a count, so plans are deterministic).
+A first-improvement local search (:func:`improve`) hands on-road points
+between the vehicles, moves runs of 1-3 points (Or-opt) and reverses
+stretches (2-opt), judged by the split, for a fixed number of evaluations
+(a count, so plans are deterministic; the time budget only caps it). It
+starts from the best of leapfrog's tour (when given), the shortest flown
+tour and, on roads, the UGV's road tour with the UAV's points inserted.
 """
 
 from __future__ import annotations
