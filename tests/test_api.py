@@ -9,6 +9,7 @@ from helpers import assert_valid
 from uavugv import (
     METHODS,
     UAV,
+    UGV,
     InfeasibleError,
     InputError,
     RechargeModel,
@@ -149,3 +150,28 @@ def test_every_method_reports_a_bound_below_its_mission(four_points):
     for method in ("ugv-only", "paper-greedy", "paper-cp", "best"):
         p = plan(four_points, method)
         assert p.info.lower_bound.bound <= p.mission_time + 1e-9
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_best_is_the_exhaustive_optimum_on_tiny_scenarios(seed):
+    """With at most 6 points best is at least as short as the exhaustive
+    search over every order and split (spanning flights included)."""
+    from uavugv.model.ground import Ground
+    from uavugv.planners.exhaustive import exhaustive
+
+    s = free_scenario(1.0, 5, seed=seed)
+    exact = exhaustive(Ground.of(s), UAV(), UGV())
+    best = plan(s, "best")
+    assert_valid(best)
+    assert best.mission_time <= exact.mission_time + 1e-6
+    off = plan(s, "best", exact_up_to=0)
+    assert off.mission_time >= best.mission_time - 1e-6
+
+
+def test_best_without_rides_has_none():
+    """With riding off, best keeps only plans in which the UAV never
+    rides."""
+    s = free_scenario("small", 10, seed=4)
+    p = plan(s, "best", allow_ride=False, time_limit=30)
+    assert_valid(p)
+    assert all(leg.mode != "ride" for leg in p.uav_legs)

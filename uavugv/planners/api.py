@@ -15,7 +15,9 @@ Methods:
 ``best`` (the default of ``uavugv plan``)
     The shortest mission among ``ugv-only``, ``paper-cp``, the leapfrog
     planner (:mod:`uavugv.planners.leapfrog`) and the meet-anywhere search
-    (:mod:`uavugv.planners.rendezvous`): never worse than any of them.
+    (:mod:`uavugv.planners.rendezvous`), and on scenarios of at most
+    ``exact_up_to`` points (6) the exhaustive search
+    (:mod:`uavugv.planners.exhaustive`): never worse than any of them.
 
 Every plan carries a lower bound on the mission time
 (:mod:`uavugv.solvers.bounds`) and its gap, in ``plan.info``.
@@ -29,11 +31,13 @@ import time
 from ..errors import InfeasibleError, InputError
 from ..model.ground import Ground
 from ..model.info import Candidate
+from ..model.legs import Mode
 from ..model.mission import Plan
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
 from ..solvers.bounds import mission_lower_bound
 from ..solvers.tour import clear_tour_cache
+from .exhaustive import exhaustive
 from .leapfrog import leapfrog
 from .options import Budget, PlannerOptions
 from .paper import paper
@@ -151,6 +155,19 @@ def _best(ground, uav, ugv, options, budget) -> Plan:
     )
     if meet is not None:
         candidates.append(meet)
+    n = ground.scenario.n_points
+    if 1 <= n <= options.exact_up_to:
+        exact = exhaustive(ground, uav, ugv)
+        if exact is not None:
+            candidates.append(exact)
+    if not options.allow_ride:
+        # The split-tour searches carry the UAV where a leg has nothing to
+        # fly; with riding off only plans without rides count.
+        candidates = [
+            p
+            for p in candidates
+            if all(leg.mode != Mode.RIDE for leg in p.uav_legs)
+        ]
     if not candidates:
         raise InfeasibleError("no method found a plan for this scenario")
     chosen = min(

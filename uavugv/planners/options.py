@@ -5,6 +5,7 @@ by the step they steer, and loadable from a TOML file.
 
     time_limit = 60          # s, the whole planning
     allow_ride = true
+    exact_up_to = 6          # best: exhaustive search up to 6 points
 
     [cover]                  # set cover (paper-cp)
     time_limit = 10
@@ -244,12 +245,19 @@ class PlannerOptions:
         Default 120 s.
     allow_ride
         Whether the UAV may ride on the UGV. Default on.
+    exact_up_to
+        ``best`` also searches scenarios of at most this many points
+        exhaustively (every visiting order and every split, flights
+        spanning several UGV moves included), so that on tiny scenarios it
+        is optimal in that plan space. 0 turns it off. Default 6 (about 2 s
+        at 6 points).
     cover, tour, sortie, leapfrog, rendezvous
         The parameters of each step; see their classes.
     """
 
     time_limit: float = 120.0
     allow_ride: bool = True
+    exact_up_to: int = 6
     cover: CoverOptions = field(default_factory=CoverOptions)
     tour: TourOptions = field(default_factory=TourOptions)
     sortie: SortieOptions = field(default_factory=SortieOptions)
@@ -258,6 +266,15 @@ class PlannerOptions:
 
     def __post_init__(self) -> None:
         _positive("", "time_limit", self.time_limit)
+        e = self.exact_up_to
+        if not (isinstance(e, int) and not isinstance(e, bool) and e >= 0):
+            raise InputError(
+                f"exact_up_to must be a whole number >= 0, got {e!r}"
+            )
+        if e > 7:
+            raise InputError(
+                f"exact_up_to is at most 7 (the search is factorial), got {e}"
+            )
         if not isinstance(self.allow_ride, bool):
             raise InputError(
                 f"allow_ride must be true or false, got {self.allow_ride!r}"
