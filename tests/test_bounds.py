@@ -13,21 +13,21 @@ from uavugv.planners.exhaustive import exhaustive
 from uavugv.solvers.bounds import (
     held_karp_bound,
     mission_lower_bound,
-    one_tree_bound,
 )
 from uavugv.solvers.tour import tour_length
 
 
 @pytest.mark.parametrize("seed", range(3))
 def test_one_tree_bound_below_the_shortest_tour(seed):
-    """The 1-tree bound never exceeds the exact tour (brute force)."""
+    """The plain 1-tree bound (no penalties: one step of the ascent) never
+    exceeds the exact tour (brute force)."""
     rng = np.random.default_rng(seed)
     xy = rng.random((7, 2)) * 1000
     d = distance_matrix(xy)
     best = min(
         tour_length(d, (0, *q)) for q in itertools.permutations(range(1, 7))
     )
-    assert one_tree_bound(xy) <= best + 1e-9
+    assert held_karp_bound(xy, iterations=1) <= best + 1e-9
 
 
 @pytest.mark.parametrize("seed", range(3))

@@ -16,6 +16,7 @@ from uavugv.planners.leapfrog import leapfrog
 from uavugv.planners.meetings import (
     MEET,
     UAV_POINT,
+    UGV_POINT,
     Context,
     Solution,
     evaluate,
@@ -35,7 +36,8 @@ def _cost_of(ctx, e, legs):
         inside = range(i + 1, j)
         air = [e.xy[i], *(e.xy[k] for k in inside if e.kind[k] == UAV_POINT)]
         air.append(e.xy[j])
-        way = [e.site[i], *(e.site[k] for k in inside if e.kind[k] == 1)]
+        way = [e.site[i]]
+        way += [e.site[k] for k in inside if e.kind[k] == UGV_POINT]
         way.append(e.site[j])
         drive = sum(road[a, b] for a, b in itertools.pairwise(way))
         drive /= ugv.speed

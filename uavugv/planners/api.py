@@ -151,6 +151,7 @@ def _best(ground, uav, ugv, options, budget) -> Plan:
             tour=options.tour,
             options=options.rendezvous,
             warm=() if frog is None else (frog.info.details.order,),
+            leapfrog=options.leapfrog,
         )
     )
     if meet is not None:

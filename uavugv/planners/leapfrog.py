@@ -42,30 +42,30 @@ from .options import LeapfrogOptions, TourOptions
 from .timeline import MissionBuilder
 
 #: Energy margin kept when checking that a flight fits, J (rounding).
-_MARGIN = 1e-6
+FLIGHT_MARGIN = 1e-6
 
 
-def _prune(labels, uav: UAV, keep: int):
+def prune_labels(labels: list, rate: bool, rho: float, keep: int) -> list:
     """The labels no other label dominates, fastest first, at most ``keep``.
 
     A label is (time, fuel, ...). One dominates another if it is no later
-    and has no less fuel, or, under the rate model, if it could charge up
-    to the other's fuel (the UGV stands at every rendezvous) and still be
-    no later.
+    and has no less fuel, or, under the rate model (``rate``, charging at
+    ``rho`` W), if it could charge up to the other's fuel (the UGV stands
+    at every rendezvous) and still be no later. Sorts ``labels`` in place.
     """
-    rate = uav.recharge.model == "rate"
     out = []
-    for lab in sorted(labels, key=lambda x: (x[0], -x[1])):
+    labels.sort(key=lambda x: (x[0], -x[1]))
+    for lab in labels:
         t, fuel = lab[0], lab[1]
-        if any(
-            f1 >= fuel - 1e-9
-            or (rate and t1 + (fuel - f1) / uav.recharge.power <= t + 1e-9)
-            for t1, f1, *_ in out
-        ):
-            continue
-        out.append(lab)
-        if len(out) >= keep:
-            break
+        for kept in out:
+            if kept[1] >= fuel - 1e-9 or (
+                rate and kept[0] + (fuel - kept[1]) / rho <= t + 1e-9
+            ):
+                break
+        else:
+            out.append(lab)
+            if len(out) >= keep:
+                break
     return out
 
 
@@ -96,7 +96,7 @@ def split_tour(ground: Ground, order, uav: UAV, ugv: UGV, *, keep: int = 12):
     sites = [0, *(int(ground.point_sites[p]) for p in order), 0]
     hop = np.hypot(*np.diff(xy, axis=0).T)  # flown distance k -> k+1
     rendezvous = [k for k in range(n + 2) if sites[k] >= 0]
-    cap = uav.usable_energy - _MARGIN
+    cap = uav.usable_energy - FLIGHT_MARGIN
     rate = uav.recharge.model == "rate"
     front = {0: [(0.0, uav.capacity, None, None)]}
     for j in rendezvous[1:]:
@@ -127,7 +127,7 @@ def split_tour(ground: Ground, order, uav: UAV, ugv: UGV, *, keep: int = 12):
                     (t + charge + max(drive, f), full - need, i, lab)
                 )
         if labels:
-            front[j] = _prune(labels, uav, keep)
+            front[j] = prune_labels(labels, rate, uav.recharge.power, keep)
     if n + 1 not in front:
         return None
     best = front[n + 1][0]

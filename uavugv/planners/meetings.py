@@ -20,13 +20,12 @@ from ..model.geometry import SAME_PLACE, distance_matrix
 from ..model.ground import Ground
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
+from .leapfrog import FLIGHT_MARGIN, prune_labels
 from .options import RendezvousOptions
 
 #: Entry kinds: a point the UAV flies over, a point the UGV drives to, a
 #: place where they may only meet.
 UAV_POINT, UGV_POINT, MEET = 0, 1, 2
-#: Energy margin kept when checking that a flight fits, J (rounding).
-_MARGIN = 1e-6
 
 
 @dataclass(frozen=True)
@@ -200,26 +199,6 @@ def _chains(e: Entries, kind: int, hop):
     return cum, nxt, prv
 
 
-def _prune(labels, rate: bool, rho: float, keep: int):
-    """Non-dominated (time, fuel, ...) labels, fastest first, at most
-    ``keep`` (see :func:`uavugv.planners.leapfrog.split_tour`; ``rho`` is
-    the rate model's charging power)."""
-    out = []
-    labels.sort(key=lambda x: (x[0], -x[1]))
-    for lab in labels:
-        t, fuel = lab[0], lab[1]
-        for kept in out:
-            if kept[1] >= fuel - 1e-9 or (
-                rate and kept[0] + (fuel - kept[1]) / rho <= t + 1e-9
-            ):
-                break
-        else:
-            out.append(lab)
-            if len(out) >= keep:
-                break
-    return out
-
-
 def _first_change(a: Entries, b: Entries) -> int:
     """The first entry position where ``a`` and ``b`` differ."""
     n = min(len(a.site), len(b.site))
@@ -271,7 +250,7 @@ def split(ctx: Context, e: Entries, base=None):
     # Plain numbers in the hot loop (properties evaluate polynomials).
     power, v_a, v_g = uav.power, uav.speed, ctx.ugv.speed
     reserve, capacity = uav.reserve, uav.capacity
-    cap = uav.usable_energy - _MARGIN
+    cap = uav.usable_energy - FLIGHT_MARGIN
     reach = cap / power * v_a
     rate = uav.recharge.model == "rate"
     rho, fixed = uav.recharge.power, uav.recharge.time
@@ -333,7 +312,7 @@ def split(ctx: Context, e: Entries, base=None):
                         fuel = capacity
                 labels.append((t + busy, fuel - need, i, lab))
         if labels:
-            front[j] = _prune(labels, rate, rho, keep)
+            front[j] = prune_labels(labels, rate, rho, keep)
     if n - 1 not in front:
         return None
     best = front[n - 1][0]

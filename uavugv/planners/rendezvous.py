@@ -51,7 +51,7 @@ from .meetings import (
     Solution,
     evaluate,
 )
-from .options import RendezvousOptions, TourOptions
+from .options import LeapfrogOptions, RendezvousOptions, TourOptions
 from .timeline import MissionBuilder
 
 
@@ -168,11 +168,16 @@ def improve(ctx: Context, sol: Solution, found, *, deadline: float):
     return sol, found
 
 
-def starts(ctx: Context, tour: TourOptions, time_limit: float):
+def starts(
+    ctx: Context,
+    tour: TourOptions,
+    time_limit: float,
+    reach_fraction: float = LeapfrogOptions.reach_fraction,
+):
     """Initial solutions: the shortest flown tour with the UAV flying
     everything and with the UGV on its own points, and on a road the UGV's
-    road tour with the UAV's points inserted (as in leapfrog); each in
-    both directions."""
+    road tour with the UAV's points inserted (as in leapfrog, within
+    ``reach_fraction`` of the UAV's range); each in both directions."""
     s, g = ctx.scenario, ctx.ground
     flown = solve_tour(
         ctx.flown, time_limit=time_limit, solution_limit=tour.solution_limit
@@ -181,7 +186,7 @@ def starts(ctx: Context, tour: TourOptions, time_limit: float):
     tours = [([k - 1 for k in flown.order[1:]], frozenset())]
     if s.road is not None:
         tours.append((tours[0][0], on_road))
-        reach = 0.95 * ctx.uav.range
+        reach = reach_fraction * ctx.uav.range
         for sorties in (False, True):
             order = road_first_tour(
                 g, ctx.flown, time_limit, tour.solution_limit, reach, sorties
@@ -203,13 +208,15 @@ def rendezvous(
     tour: TourOptions | None = None,
     options: RendezvousOptions | None = None,
     warm: tuple[tuple[int, ...], ...] = (),
+    leapfrog: LeapfrogOptions | None = None,
 ) -> Plan | None:
     """The meet-anywhere mission (module docstring), or ``None``.
 
     ``time_limit`` caps the whole search (each tour solver call and the
     local search); ``tour`` gives the tour solver's solution limit;
     ``warm`` holds giant tours to start from as well (the leapfrog
-    planner's, so that this search starts where that one ended).
+    planner's, so that this search starts where that one ended);
+    ``leapfrog`` the leapfrog options its road-first starts share.
     """
     if scenario.n_points == 0:
         return None
@@ -219,7 +226,9 @@ def rendezvous(
     ctx = Context(scenario, uav, ugv, options)
     best = None
     warm_starts = (Solution(tuple(o), frozenset()) for o in warm)
-    for sol in (*warm_starts, *starts(ctx, tour, time_limit)):
+    fraction = (leapfrog or LeapfrogOptions()).reach_fraction
+    found_starts = starts(ctx, tour, time_limit, fraction)
+    for sol in (*warm_starts, *found_starts):
         found = evaluate(ctx, sol)
         if found is not None and (best is None or found[0] < best[1][0]):
             best = (sol, found)

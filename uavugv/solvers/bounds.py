@@ -55,24 +55,6 @@ from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
 
 
-def _mst_length(d: np.ndarray) -> float:
-    """Length of a minimum spanning tree of a complete graph (Prim)."""
-    n = len(d)
-    if n <= 1:
-        return 0.0
-    in_tree = np.zeros(n, dtype=bool)
-    in_tree[0] = True
-    best = d[0].copy()
-    total = 0.0
-    for _ in range(n - 1):
-        best_masked = np.where(in_tree, np.inf, best)
-        k = int(np.argmin(best_masked))
-        total += float(best_masked[k])
-        in_tree[k] = True
-        best = np.minimum(best, d[k])
-    return total
-
-
 def _one_tree(c: np.ndarray) -> tuple[float, np.ndarray]:
     """Length and node degrees of the minimum 1-tree of cost matrix ``c``
     (node 0 special: a spanning tree of the others plus node 0's two
@@ -141,22 +123,6 @@ def held_karp_bound(xy: np.ndarray, iterations: int = 150) -> float:
         if norm == 0:  # the 1-tree is a tour: the bound is exact
             break
         pi += scale * max(upper - bound, 1e-9) / norm * g
-    return best
-
-
-def one_tree_bound(xy: np.ndarray) -> float:
-    """Held-Karp 1-tree lower bound on the shortest closed tour, m."""
-    n = len(xy)
-    if n <= 1:
-        return 0.0
-    d = distance_matrix(xy)
-    if n == 2:
-        return 2 * float(d[0, 1])
-    best = 0.0
-    for k in range(n):
-        rest = np.delete(np.delete(d, k, axis=0), k, axis=1)
-        two = np.sort(np.delete(d[k], k))[:2].sum()
-        best = max(best, _mst_length(rest) + float(two))
     return best
 
 
