@@ -12,6 +12,7 @@ from dataclasses import dataclass, field, replace
 
 from .records import (
     Details,
+    FleetDetails,
     PaperDetails,
     Point,
     RendezvousDetails,
@@ -31,6 +32,7 @@ _DETAIL_KEYS = {
     "legs",
     "flights_planned",
     "driven",
+    "teams",
 }
 
 
@@ -177,6 +179,8 @@ class PlanInfo:
 def _details_from(d: dict) -> Details | None:
     """The method's record in an ``info`` dict, or ``None``."""
     try:
+        if "teams" in d:
+            return FleetDetails.from_dict(d)
         if "subproblems" in d:
             return PaperDetails.from_dict(d)
         if "driven" in d:

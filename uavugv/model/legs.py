@@ -69,6 +69,9 @@ class Leg:
         Ids of the points the leg passes over.
     fuel0, fuel1
         The UAV's energy at the start and end, J (UAV legs only).
+    ugv
+        In a fleet plan, the id of the UGV a UAV ``ride``, ``recharge`` or
+        ``wait`` leg is on (``None`` at the depot); unused with one UGV.
     """
 
     mode: Mode
@@ -78,6 +81,7 @@ class Leg:
     visits: tuple[int, ...] = ()
     fuel0: float | None = None
     fuel1: float | None = None
+    ugv: str | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "mode", as_mode(self.mode))
@@ -109,9 +113,12 @@ class Leg:
             self.visits + tuple(visits),
             self.fuel0,
             self.fuel1,
+            self.ugv,
         )
 
-    def to_dict(self) -> dict:
+    def to_dict(self, with_ugv: bool = False) -> dict:
+        """The leg as the plan file writes it; ``with_ugv`` adds the
+        ``ugv`` field (fleet plans, UAV legs that stand on a vehicle)."""
         out = {
             "mode": str(self.mode),
             "t0": self.t0,
@@ -122,6 +129,8 @@ class Leg:
         if self.fuel0 is not None:
             out["fuel0"] = self.fuel0
             out["fuel1"] = self.fuel1
+        if with_ugv:
+            out["ugv"] = self.ugv
         return out
 
     @staticmethod
@@ -134,6 +143,7 @@ class Leg:
             visits=tuple(int(i) for i in d.get("visits", [])),
             fuel0=None if d.get("fuel0") is None else float(d["fuel0"]),
             fuel1=None if d.get("fuel1") is None else float(d["fuel1"]),
+            ugv=None if d.get("ugv") is None else str(d["ugv"]),
         )
 
 

@@ -175,11 +175,17 @@ def ugv_from_dict(g: dict) -> UGV:
     )
 
 
-def load_plan(path) -> Plan:
-    """Read a ``uavugv-plan/1`` file."""
+def load_plan(path):
+    """Read a plan file: a :class:`Plan` for ``uavugv-plan/1``, a
+    :class:`~uavugv.model.fleet.FleetPlan` for ``uavugv-plan/2``."""
     data = read_json(path)
+    if data.get("format") == "uavugv-plan/2":
+        from .fleet import FleetPlan  # the fleet module builds on this one
+
+        return FleetPlan.from_dict(data)
     if data.get("format") != FORMAT:
         raise InputError(
-            f"{path}: not a {FORMAT} file (format is {data.get('format')!r})"
+            f"{path}: not a {FORMAT} or uavugv-plan/2 file (format is "
+            f"{data.get('format')!r})"
         )
     return Plan.from_dict(data)

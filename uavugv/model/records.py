@@ -337,4 +337,80 @@ class RendezvousDetails:
         )
 
 
-Details = PaperDetails | UgvOnlyDetails | SplitDetails | RendezvousDetails
+@dataclass(frozen=True)
+class TeamRecord:
+    """One team of a fleet plan: a UGV, its UAVs and their points.
+
+    Attributes
+    ----------
+    ugv
+        The UGV's id.
+    uavs
+        The ids of the UAVs that flew with it (those left at home
+        excluded).
+    points
+        The point ids the team served.
+    method
+        How the team's mission was made (``squad``: the paper's mission
+        flown by several UAVs; otherwise a one-UAV method).
+    mission_time
+        When the team was back at the depot, s.
+    """
+
+    ugv: str
+    uavs: tuple[str, ...]
+    points: tuple[int, ...]
+    method: str
+    mission_time: float
+
+    def to_dict(self) -> dict:
+        return {
+            "ugv": self.ugv,
+            "uavs": list(self.uavs),
+            "points": list(self.points),
+            "method": self.method,
+            "mission_time": self.mission_time,
+        }
+
+    @staticmethod
+    def from_dict(d: dict) -> TeamRecord:
+        return TeamRecord(
+            ugv=str(d["ugv"]),
+            uavs=tuple(str(u) for u in d["uavs"]),
+            points=_ints(d["points"]),
+            method=str(d["method"]),
+            mission_time=float(d["mission_time"]),
+        )
+
+
+@dataclass(frozen=True)
+class FleetDetails:
+    """A fleet mission: its teams (:mod:`uavugv.planners.teams`).
+
+    ``stops`` are every team's refuel stops, team by team.
+    """
+
+    teams: tuple[TeamRecord, ...]
+    stops: tuple[Point, ...] = ()
+
+    def to_dict(self) -> dict:
+        return {
+            "stops": [list(p) for p in self.stops],
+            "teams": [t.to_dict() for t in self.teams],
+        }
+
+    @staticmethod
+    def from_dict(d: dict) -> FleetDetails:
+        return FleetDetails(
+            teams=tuple(TeamRecord.from_dict(t) for t in d["teams"]),
+            stops=tuple(_point(p) for p in d["stops"]),
+        )
+
+
+Details = (
+    PaperDetails
+    | UgvOnlyDetails
+    | SplitDetails
+    | RendezvousDetails
+    | FleetDetails
+)

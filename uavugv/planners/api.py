@@ -29,6 +29,7 @@ import contextlib
 import time
 
 from ..errors import InfeasibleError, InputError
+from ..model.fleet import Fleet, FleetPlan
 from ..model.ground import Ground
 from ..model.info import Candidate
 from ..model.legs import Mode
@@ -42,6 +43,7 @@ from .leapfrog import leapfrog
 from .options import Budget, PlannerOptions
 from .paper import paper
 from .rendezvous import rendezvous
+from .teams import plan_fleet
 from .ugv_only import ugv_only
 
 METHODS = ("ugv-only", "paper-greedy", "paper-cp", "best")
@@ -54,8 +56,12 @@ def plan(
     uav: UAV | None = None,
     ugv: UGV | None = None,
     options: PlannerOptions | None = None,
+    uavs: int = 1,
+    ugvs: int = 1,
+    chargers: int = 1,
+    fleet: Fleet | None = None,
     **overrides,
-) -> Plan:
+) -> Plan | FleetPlan:
     """Plan a mission.
 
     Parameters
@@ -71,11 +77,20 @@ def plan(
         ``overrides`` replace single fields: ``plan(s, time_limit=30)``,
         ``plan(s, sortie_time_limit=0.5)``
         (:meth:`PlannerOptions.with_overrides`).
+    uavs, ugvs, chargers
+        A fleet of ``uavs`` copies of ``uav`` and ``ugvs`` of ``ugv``, each
+        UGV with ``chargers`` chargers (:mod:`uavugv.planners.teams`).
+        Default 1, 1, 1: one UAV and one UGV.
+    fleet
+        A :class:`~uavugv.model.fleet.Fleet` instead (different UAVs, say);
+        it overrides ``uav``, ``ugv``, ``uavs``, ``ugvs``, ``chargers``.
 
     Returns
     -------
-    Plan
-        A feasible plan, checked by :func:`uavugv.verify` in tests.
+    Plan or FleetPlan
+        A feasible plan, checked by :func:`uavugv.verify` in tests: a
+        :class:`Plan` for one UAV and one UGV, else a
+        :class:`~uavugv.model.fleet.FleetPlan`.
 
     Raises
     ------
@@ -90,6 +105,10 @@ def plan(
     uav = uav or UAV()
     ugv = ugv or UGV()
     options = (options or PlannerOptions()).with_overrides(**overrides)
+    fleet = fleet or Fleet.of(uavs, ugvs, chargers, uav, ugv)
+    if not fleet.is_single:
+        return _fleet(scenario, fleet, method, options)
+    uav, ugv = fleet.uavs[0], fleet.ugvs[0]
     start = time.perf_counter()
     # Tours are shared within one plan (best asks for some twice), not
     # across plans, so that every plan's compute time is its own.
@@ -113,6 +132,14 @@ def plan(
         gap=gap,
         compute_time=time.perf_counter() - start,
     )
+    return result.replace(info=info)
+
+
+def _fleet(scenario, fleet, method, options) -> FleetPlan:
+    """A fleet mission: teams, each planned by :func:`plan`."""
+    start = time.perf_counter()
+    result = plan_fleet(scenario, fleet, method, plan, options=options)
+    info = result.info.replace(compute_time=time.perf_counter() - start)
     return result.replace(info=info)
 
 

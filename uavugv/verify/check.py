@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..model.fleet import FleetPlan
 from ..model.legs import Metrics
+from .fleet_rules import fleet_findings, is_fleet, parse_fleet
 from .record import parse
 from .rules import BASIC_RULES, LEG_RULES
 
@@ -45,9 +47,14 @@ def verify(data) -> Report:
     Parameters
     ----------
     data
-        The parsed JSON of a plan file, or a :class:`Plan`. Malformed
+        The parsed JSON of a plan file (``uavugv-plan/1`` or ``/2``), or a
+        :class:`Plan` or :class:`FleetPlan`. Malformed
         contents give a report naming the problem, never an exception.
     """
+    if isinstance(data, FleetPlan):
+        data = data.to_dict()
+    if is_fleet(data):
+        return _verify_fleet(data)
     record = parse(data)
     if isinstance(record, str):
         return Report((record,), None)
@@ -60,5 +67,18 @@ def verify(data) -> Report:
         for rule in LEG_RULES:
             bad += rule(record)
         return Report(tuple(bad), record.metrics())
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as e:
+        return Report((f"unreadable plan: {type(e).__name__} {e}",), None)
+
+
+def _verify_fleet(data: dict) -> Report:
+    """:func:`verify` for ``uavugv-plan/2``
+    (:mod:`uavugv.verify.fleet_rules`)."""
+    record = parse_fleet(data)
+    if isinstance(record, str):
+        return Report((record,), None)
+    try:
+        bad, complete = fleet_findings(record)
+        return Report(tuple(bad), record.metrics() if complete else None)
     except (KeyError, TypeError, ValueError, IndexError, AttributeError) as e:
         return Report((f"unreadable plan: {type(e).__name__} {e}",), None)

@@ -5,7 +5,8 @@ comparisons every rule uses."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 
 from ..model.legs import Leg, Metrics
 from ..model.legs import compute_metrics as _metrics
@@ -42,6 +43,13 @@ class PlanRecord:
         The road network (empty on free terrain); edges in both directions.
     claimed
         The file's ``metrics`` object.
+    uav_label, ugv_label
+        How violations name the two timelines (``uav_legs``; in a fleet
+        plan ``legs.uav2``).
+    ugvs
+        In a fleet plan, every UGV's timeline by id: a UAV leg on a UGV is
+        checked against the UGV it names (:mod:`uavugv.verify.fleet_rules`).
+        Empty for ``uavugv-plan/1``, where it is ``ugv_legs``.
     """
 
     depot: Point
@@ -59,10 +67,20 @@ class PlanRecord:
     road_nodes: tuple[Point, ...]
     road_edges: frozenset[tuple[int, int]]
     claimed: dict
+    uav_label: str = "uav_legs"
+    ugv_label: str = "ugv_legs"
+    ugvs: Mapping[str, tuple[Leg, ...]] = field(default_factory=dict)
 
     @property
     def has_road(self) -> bool:
         return bool(self.road_nodes)
+
+    def ugv_legs_of(self, leg: Leg) -> tuple[Leg, ...]:
+        """The timeline of the UGV a UAV leg is on: the one it names in a
+        fleet plan (none for ``None``, the depot), else the only one."""
+        if not self.ugvs:
+            return self.ugv_legs
+        return self.ugvs.get(leg.ugv, ()) if leg.ugv is not None else ()
 
     def node_at(self, p) -> int | None:
         """The road node at ``p``, if any."""
@@ -96,7 +114,7 @@ def finite(*values) -> bool:
     )
 
 
-def _pair(p) -> Point:
+def as_point(p) -> Point:
     x, y = p
     return (float(x), float(y))
 
@@ -116,8 +134,8 @@ def parse(data) -> PlanRecord | str:
         for i, j in road.get("edges", []):
             edges.update({(int(i), int(j)), (int(j), int(i))})
         return PlanRecord(
-            depot=_pair(data["depot"]),
-            points=tuple(_pair(p) for p in data["points"]),
+            depot=as_point(data["depot"]),
+            points=tuple(as_point(p) for p in data["points"]),
             speed_a=float(u["speed"]),
             power_a=float(u["power"]),
             capacity=float(u["capacity"]),
@@ -128,7 +146,7 @@ def parse(data) -> PlanRecord | str:
             idle_power=float(g.get("idle_power", 0.0)),
             uav_legs=tuple(Leg.from_dict(x) for x in data["uav_legs"]),
             ugv_legs=tuple(Leg.from_dict(x) for x in data["ugv_legs"]),
-            road_nodes=tuple(_pair(p) for p in road.get("nodes", [])),
+            road_nodes=tuple(as_point(p) for p in road.get("nodes", [])),
             road_edges=frozenset(edges),
             claimed=dict(data.get("metrics") or {}),
         )

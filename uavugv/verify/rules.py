@@ -39,7 +39,7 @@ def vehicles_rule(r: PlanRecord) -> list[str]:
     return bad
 
 
-def _timeline(r: PlanRecord, name: str, legs, modes) -> list[str]:
+def check_timeline(r: PlanRecord, name: str, legs, modes) -> list[str]:
     """One vehicle's timeline: modes, contiguity, start and end."""
     bad = []
     for k, leg in enumerate(legs):
@@ -87,29 +87,35 @@ def timelines_rule(r: PlanRecord) -> list[str]:
     if not r.uav_legs or not r.ugv_legs:
         return ["both vehicles need at least one leg"]
     return [
-        *_timeline(r, "uav_legs", r.uav_legs, UAV_MODES),
-        *_timeline(r, "ugv_legs", r.ugv_legs, UGV_MODES),
+        *check_timeline(r, r.uav_label, r.uav_legs, UAV_MODES),
+        *check_timeline(r, r.ugv_label, r.ugv_legs, UGV_MODES),
     ]
 
 
 def visits_rule(r: PlanRecord) -> list[str]:
     """Every visit names a point on its leg's path; every point is
     visited."""
+    return check_visits(
+        r.points, ((r.uav_label, r.uav_legs), (r.ugv_label, r.ugv_legs))
+    )
+
+
+def check_visits(points, timelines) -> list[str]:
+    """:func:`visits_rule` over ``(label, legs)`` timelines: each visit on
+    its leg's path, every one of ``points`` visited by some vehicle."""
     bad = []
-    for name, legs in (("uav_legs", r.uav_legs), ("ugv_legs", r.ugv_legs)):
+    for name, legs in timelines:
         for k, leg in enumerate(legs):
             for i in leg.visits:
-                if not 0 <= i < len(r.points):
+                if not 0 <= i < len(points):
                     bad.append(f"{name}[{k}]: visits unknown point {i}")
-                elif not any(
-                    close(r.points[i], p, VISIT_TOL) for p in leg.path
-                ):
+                elif not any(close(points[i], p, VISIT_TOL) for p in leg.path):
                     bad.append(
                         f"{name}[{k}]: visits point {i}, which is not on "
                         "its path"
                     )
-    visited = {i for leg in (*r.uav_legs, *r.ugv_legs) for i in leg.visits}
-    missing = [i for i in range(len(r.points)) if i not in visited]
+    visited = {i for _, legs in timelines for leg in legs for i in leg.visits}
+    missing = [i for i in range(len(points)) if i not in visited]
     if missing:
         head = ", ".join(map(str, missing[:10]))
         more = f" and {len(missing) - 10} more" if len(missing) > 10 else ""
@@ -135,7 +141,7 @@ def drives_rule(r: PlanRecord) -> list[str]:
     for k, leg in enumerate(r.ugv_legs):
         if leg.mode != Mode.DRIVE:
             continue
-        where = f"ugv_legs[{k}]"
+        where = f"{r.ugv_label}[{k}]"
         bad += _at_speed(where, leg, r.speed_g, "drives")
         if r.has_road:
             bad += _on_road(r, where, leg)
@@ -167,7 +173,7 @@ def fuel_rule(r: PlanRecord) -> list[str]:
     bad = []
     fuel_prev = None
     for k, leg in enumerate(r.uav_legs):
-        where = f"uav_legs[{k}]"
+        where = f"{r.uav_label}[{k}]"
         if leg.fuel0 is None or not finite(leg.fuel0, leg.fuel1):
             bad.append(f"{where}: fuel0 and fuel1 are required numbers")
             continue
@@ -204,7 +210,7 @@ def flights_rule(r: PlanRecord) -> list[str]:
     for k, leg in _fuelled(r):
         if leg.mode != Mode.FLY:
             continue
-        where = f"uav_legs[{k}]"
+        where = f"{r.uav_label}[{k}]"
         bad += _at_speed(where, leg, r.speed_a, "flies")
         used = r.power_a * leg.duration
         if abs(leg.fuel0 - leg.fuel1 - used) > ENERGY_TOL + 1e-9 * used:
@@ -218,7 +224,7 @@ def flights_rule(r: PlanRecord) -> list[str]:
 
 def _ride_matches(r: PlanRecord, leg: Leg) -> bool:
     """The ride's path and times are those of consecutive UGV legs."""
-    ugv = r.ugv_legs
+    ugv = r.ugv_legs_of(leg)
     start = next((j for j, g in enumerate(ugv) if tclose(g.t0, leg.t0)), None)
     if start is None:
         return False
@@ -246,7 +252,7 @@ def rides_rule(r: PlanRecord) -> list[str]:
     for k, leg in _fuelled(r):
         if leg.mode != Mode.RIDE:
             continue
-        where = f"uav_legs[{k}]"
+        where = f"{r.uav_label}[{k}]"
         if abs(leg.fuel1 - leg.fuel0) > ENERGY_TOL:
             bad.append(f"{where}: fuel changes during a ride")
         if not _ride_matches(r, leg):
@@ -257,10 +263,10 @@ def rides_rule(r: PlanRecord) -> list[str]:
     return bad
 
 
-def _ugv_still_at(r: PlanRecord, place, t0, t1) -> bool:
-    """The UGV stands at ``place`` during all of [t0, t1]."""
+def _ugv_still_at(ugv_legs, place, t0, t1) -> bool:
+    """The UGV of ``ugv_legs`` stands at ``place`` during all of [t0, t1]."""
     covered = False
-    for leg in r.ugv_legs:
+    for leg in ugv_legs:
         if leg.t1 <= t0 + TIME_TOL or leg.t0 >= t1 - TIME_TOL:
             continue
         if leg.mode != Mode.WAIT or not close(leg.start, place):
@@ -277,10 +283,11 @@ def recharges_rule(r: PlanRecord) -> list[str]:
     for k, leg in _fuelled(r):
         if leg.mode != Mode.RECHARGE:
             continue
-        where = f"uav_legs[{k}]"
+        where = f"{r.uav_label}[{k}]"
         place = leg.start
         if not (
-            close(place, r.depot) or _ugv_still_at(r, place, leg.t0, leg.t1)
+            close(place, r.depot)
+            or _ugv_still_at(r.ugv_legs_of(leg), place, leg.t0, leg.t1)
         ):
             bad.append(
                 f"{where}: recharges at {list(place)} from "
@@ -309,18 +316,19 @@ def recharges_rule(r: PlanRecord) -> list[str]:
 def waits_rule(r: PlanRecord) -> list[str]:
     """The UAV waits landed: at the depot or where the UGV stops."""
     bad = []
-    stands = [leg.start for leg in r.ugv_legs if leg.mode == Mode.WAIT]
     for k, leg in _fuelled(r):
         if leg.mode != Mode.WAIT:
             continue
-        where = f"uav_legs[{k}]"
+        ugv = r.ugv_legs_of(leg)
+        stands = [g.start for g in ugv if g.mode == Mode.WAIT]
+        where = f"{r.uav_label}[{k}]"
         if abs(leg.fuel1 - leg.fuel0) > ENERGY_TOL:
             bad.append(f"{where}: fuel changes while waiting")
         place = leg.start
         if not (
             close(place, r.depot)
             or any(close(place, q) for q in stands)
-            or _ugv_still_at(r, place, leg.t0, leg.t1)
+            or _ugv_still_at(ugv, place, leg.t0, leg.t1)
         ):
             bad.append(
                 f"{where}: waits at {list(place)}, which is neither the "

@@ -1,0 +1,258 @@
+"""Fleet missions: the points divided among the UGVs, each UGV with its
+UAVs as a team.
+
+``plan_fleet(scenario, fleet, method, plan_one)`` works in three steps:
+
+1. **Teams.** With ``m`` UGVs the points are cut into ``m`` sectors around
+   the depot, of about equal counts (both vehicles of every team start and
+   end there, so a sector keeps each team's tour short); of several
+   rotations of the cuts, the one whose largest team lower bound
+   (:func:`~uavugv.solvers.bounds.mission_lower_bound`) is least is kept.
+   UAV ``i`` joins team ``i mod m``.
+2. **Each team's mission.** A team of one UAV is planned as today
+   (``plan_one``, the one-UAV methods). A team of several UAVs flies the
+   paper's mission as a squad (:func:`~uavugv.planners.squad.paper_squad`);
+   with ``best`` the team keeps the shorter of the squad's mission and the
+   best one-UAV mission with the other UAVs left at home.
+3. **The fleet plan.** The teams' timelines under the fleet's ids; a UAV
+   or UGV no team uses stays at the depot. With ``best`` the fleet also
+   weighs one team of every UAV on ``ugv1`` (the other UGVs at home) and
+   keeps the shorter, so more vehicles never make ``best`` slower.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from itertools import pairwise
+
+import numpy as np
+
+from ..errors import InfeasibleError
+from ..model.fleet import Fleet, FleetPlan
+from ..model.ground import Ground
+from ..model.info import Candidate, PlanInfo
+from ..model.legs import Leg, Mode
+from ..model.mission import Plan
+from ..model.records import FleetDetails, PaperDetails, TeamRecord
+from ..model.scenario import Scenario
+from ..solvers.bounds import mission_lower_bound
+from .squad import paper_squad, planning_uav
+
+#: Rotations of the sector cuts tried when dividing the points.
+ROTATIONS = 8
+
+PlanOne = Callable[..., Plan]
+
+
+@dataclass(frozen=True)
+class Team:
+    """One UGV, its UAVs (indices into the fleet) and its points (ids)."""
+
+    ugv: int
+    uavs: tuple[int, ...]
+    points: tuple[int, ...]
+
+
+def divide(scenario: Scenario, fleet: Fleet, teams: int) -> tuple[Team, ...]:
+    """Cut the points into ``teams`` sectors around the depot (module
+    docstring, step 1)."""
+    n = scenario.n_points
+    uavs = [
+        tuple(i for i in range(fleet.k) if i % teams == t)
+        for t in range(teams)
+    ]
+    if teams == 1 or n == 0:
+        return (Team(0, tuple(range(fleet.k)), tuple(range(n))),)
+    rel = scenario.points - np.asarray(scenario.depot)
+    angle = np.arctan2(rel[:, 1], rel[:, 0])
+    order = [int(i) for i in np.argsort(angle, kind="stable")]
+    best, best_score = None, math.inf
+    for r in range(ROTATIONS):
+        shift = (r * n) // (ROTATIONS * teams)
+        rotated = order[shift:] + order[:shift]
+        cuts = [round(t * n / teams) for t in range(teams + 1)]
+        groups = [tuple(sorted(rotated[a:b])) for a, b in pairwise(cuts)]
+        candidate = tuple(Team(t, uavs[t], g) for t, g in enumerate(groups))
+        score = max(_team_bound(scenario, fleet, team) for team in candidate)
+        if score < best_score - 1e-9:
+            best, best_score = candidate, score
+    assert best is not None
+    return best
+
+
+def _team_bound(scenario, fleet, team: Team) -> float:
+    if not team.points:
+        return 0.0
+    sub = _sub_scenario(scenario, team.points)
+    uav = fleet.uavs[team.uavs[0]] if team.uavs else fleet.uavs[0]
+    return mission_lower_bound(sub, uav, fleet.ugvs[team.ugv]).bound
+
+
+def _sub_scenario(scenario: Scenario, ids) -> Scenario:
+    return Scenario(
+        depot=scenario.depot,
+        points=scenario.points[list(ids)].reshape(-1, 2),
+        road=scenario.road,
+        name=scenario.name,
+    )
+
+
+def plan_fleet(
+    scenario: Scenario,
+    fleet: Fleet,
+    method: str,
+    plan_one: PlanOne,
+    **plan_args,
+) -> FleetPlan:
+    """Plan a fleet mission (module docstring).
+
+    Parameters
+    ----------
+    scenario, fleet
+        What to visit, with which vehicles.
+    method
+        A method of :data:`uavugv.planners.api.METHODS`.
+    plan_one
+        The one-UAV planner, called as ``plan_one(sub_scenario, method,
+        uav=..., ugv=..., **plan_args)``.
+    """
+    options = [
+        _teams_plan(scenario, fleet, method, plan_one, fleet.m, plan_args)
+    ]
+    if method == "best" and fleet.m > 1:
+        options.append(
+            _teams_plan(scenario, fleet, method, plan_one, 1, plan_args)
+        )
+    chosen = min(options, key=lambda p: (p.mission_time, p.total_energy))
+    if len(options) > 1:
+        chosen = chosen.replace(
+            info=chosen.info.replace(
+                candidates=tuple(
+                    Candidate(
+                        f"{len(p.info.details.teams)} team(s)",
+                        p.mission_time,
+                        p.total_energy,
+                    )
+                    for p in options
+                )
+            )
+        )
+    return chosen
+
+
+def _teams_plan(
+    scenario, fleet, method, plan_one, teams, plan_args
+) -> FleetPlan:
+    legs: dict[str, tuple[Leg, ...]] = {}
+    records, stops = [], []
+    for team in divide(scenario, fleet, teams):
+        team_legs, record, team_stops = _plan_team(
+            scenario, fleet, team, method, plan_one, plan_args
+        )
+        legs.update(team_legs)
+        records.append(record)
+        stops += team_stops
+    depot = (float(scenario.depot[0]), float(scenario.depot[1]))
+    for vid in fleet.ids:
+        if vid not in legs:
+            legs[vid] = (_at_home(depot, fleet, vid),)
+    details = FleetDetails(teams=tuple(records), stops=tuple(stops))
+    return FleetPlan(scenario, fleet, legs, method, PlanInfo(details=details))
+
+
+def _at_home(depot, fleet: Fleet, vid: str) -> Leg:
+    """A vehicle that stays at the depot: one instant there."""
+    if vid.startswith("uav"):
+        full = fleet.uav(vid).capacity
+        return Leg(Mode.WAIT, 0.0, 0.0, (depot,), (), full, full)
+    return Leg(Mode.WAIT, 0.0, 0.0, (depot,))
+
+
+def _plan_team(scenario, fleet, team: Team, method, plan_one, plan_args):
+    """The team's legs under fleet ids, its record and its stops."""
+    ugv_id = fleet.ugv_ids[team.ugv]
+    if not team.points:
+        return {}, TeamRecord(ugv_id, (), (), "idle", 0.0), []
+    ids = team.points
+    sub = _sub_scenario(scenario, ids)
+    ugv = fleet.ugvs[team.ugv]
+    if not team.uavs:
+        one = plan_one(
+            sub, "ugv-only", uav=fleet.uavs[0], ugv=ugv, **plan_args
+        )
+        return _from_one(one, fleet, team, None, ids, "ugv-only")
+    lead = min(team.uavs, key=lambda i: fleet.uavs[i].range)
+    options = []
+    if len(team.uavs) == 1 or method in ("best", "ugv-only"):
+        one = plan_one(sub, method, uav=fleet.uavs[lead], ugv=ugv, **plan_args)
+        options.append(
+            _from_one(one, fleet, team, lead, ids, one.info.chosen or method)
+        )
+    if len(team.uavs) > 1 and method != "ugv-only":
+        options.append(
+            _squad(sub, fleet, team, method, plan_one, plan_args, ids)
+        )
+    return min(options, key=lambda o: o[1].mission_time)
+
+
+def _squad(sub, fleet, team, method, plan_one, plan_args, ids):
+    """The paper's mission of the team's least-range UAV, flown by all."""
+    uavs = [fleet.uavs[i] for i in team.uavs]
+    ugv = fleet.ugvs[team.ugv]
+    paper_method = "paper-cp" if method == "best" else method
+    one = plan_one(
+        sub, paper_method, uav=planning_uav(uavs), ugv=ugv, **plan_args
+    )
+    details = one.info.details
+    if not isinstance(details, PaperDetails):
+        raise InfeasibleError("the paper's framework found no plan to share")
+    ugv_id = fleet.ugv_ids[team.ugv]
+    uav_legs, ugv_legs = paper_squad(
+        Ground.of(sub),
+        details,
+        uavs,
+        ugv,
+        fleet.chargers[team.ugv],
+        fleet.carry[team.ugv],
+        ugv_id,
+        allow_ride=plan_args.get("allow_ride", True),
+    )
+    legs = {ugv_id: _renumber(ugv_legs, ids)}
+    for i, own in zip(team.uavs, uav_legs):
+        legs[fleet.uav_ids[i]] = _renumber(own, ids)
+    end = max(leg[-1].t1 for leg in legs.values() if leg)
+    record = TeamRecord(
+        ugv_id,
+        tuple(fleet.uav_ids[i] for i in team.uavs),
+        tuple(ids),
+        "squad",
+        end,
+    )
+    return legs, record, list(details.stops)
+
+
+def _from_one(one: Plan, fleet, team: Team, lead, ids, how: str):
+    """A one-UAV team plan under fleet ids (``lead`` flew; others home)."""
+    ugv_id = fleet.ugv_ids[team.ugv]
+    as_fleet = FleetPlan.from_plan(one)
+    legs = {ugv_id: _renumber(as_fleet.legs["ugv1"], ids)}
+    used: tuple[str, ...] = ()
+    if lead is not None:
+        uav_legs = tuple(
+            replace(leg, ugv=ugv_id) if leg.ugv else leg
+            for leg in as_fleet.legs["uav1"]
+        )
+        legs[fleet.uav_ids[lead]] = _renumber(uav_legs, ids)
+        used = (fleet.uav_ids[lead],)
+    record = TeamRecord(ugv_id, used, tuple(ids), how, one.mission_time)
+    return legs, record, list(one.stops)
+
+
+def _renumber(legs, ids) -> tuple[Leg, ...]:
+    """Legs of a sub-scenario with visits as the fleet scenario's ids."""
+    return tuple(
+        replace(leg, visits=tuple(int(ids[i]) for i in leg.visits))
+        for leg in legs
+    )
