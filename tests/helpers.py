@@ -27,8 +27,14 @@ def assert_valid(plan):
     report = verify(plan)
     assert report.ok, str(report)
     seen = set()
-    for leg in (*plan.uav_legs, *plan.ugv_legs):
-        seen.update(leg.visits)
+    timelines = (
+        plan.legs.values()
+        if hasattr(plan, "legs")
+        else (plan.uav_legs, plan.ugv_legs)
+    )
+    for legs in timelines:
+        for leg in legs:
+            seen.update(leg.visits)
     assert seen == set(range(plan.scenario.n_points))
     return report
 

@@ -100,6 +100,8 @@ def test_verify_reports_a_broken_plan(tmp_path):
         (["plan", "small", "--ugv-speed", "0"], "must be positive"),
         (["plan", "small", "--method", "teleport"], "invalid choice"),
         (["verify", "nofile.json"], "no such file"),
+        (["plan", "small", "--uavs", "0"], "must be positive"),
+        (["plan", "small", "--chargers", "two"], "not a number"),
     ],
 )
 def test_user_errors_are_one_line(args, message):
@@ -165,3 +167,31 @@ def test_generate_a_grid(tmp_path):
         main(["plan", str(path), "--time-limit", "30", "--out", str(out)]) == 0
     )
     assert run("verify", str(out)).returncode == 0
+
+
+def test_plan_a_fleet_and_verify_it(tmp_path):
+    """--uavs/--ugvs/--chargers plan a fleet; the uavugv-plan/2 file
+    verifies from the command line."""
+    scenario, out = tmp_path / "s.json", tmp_path / "fleet.json"
+    main(["generate", "small", "--points", "10", "--out", str(scenario)])
+    r = run(
+        "plan",
+        str(scenario),
+        "--method",
+        "paper-cp",
+        "--uavs",
+        "3",
+        "--ugvs",
+        "2",
+        "--chargers",
+        "2",
+        "--time-limit",
+        "20",
+        "--out",
+        str(out),
+    )
+    assert r.returncode == 0, r.stderr
+    assert "paper-cp 3x2" in r.stdout
+    assert json.loads(out.read_text())["format"] == "uavugv-plan/2"
+    v = run("verify", str(out))
+    assert v.returncode == 0 and "valid" in v.stdout

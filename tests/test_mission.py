@@ -32,7 +32,9 @@ def test_wrong_format_is_refused(tmp_path):
     """A file of another format is a one-line InputError."""
     path = tmp_path / "x.json"
     path.write_text(json.dumps({"format": "something/9"}))
-    with pytest.raises(InputError, match="not a uavugv-plan/1 or uavugv-plan/2 file"):
+    with pytest.raises(
+        InputError, match="not a uavugv-plan/1 or uavugv-plan/2 file"
+    ):
         load_plan(path)
     with pytest.raises(InputError, match="not a valid"):
         Plan.from_dict({"format": "uavugv-plan/1", "depot": [0, 0]})

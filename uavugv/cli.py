@@ -17,6 +17,7 @@ from .experiments.generate import (
     grid_scenario,
     road_scenario,
 )
+from .experiments.report import bound_line, plan_table
 from .model.files import read_json
 from .model.io import read_scenario, write_scenario
 from .model.mission import Plan
@@ -84,6 +85,30 @@ def _vehicle_args(p: argparse.ArgumentParser) -> None:
     )
 
 
+def _fleet_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--uavs",
+        type=_positive(int),
+        default=1,
+        metavar="K",
+        help="number of UAVs (default 1)",
+    )
+    p.add_argument(
+        "--ugvs",
+        type=_positive(int),
+        default=1,
+        metavar="M",
+        help="number of UGVs (default 1)",
+    )
+    p.add_argument(
+        "--chargers",
+        type=_positive(int),
+        default=1,
+        metavar="C",
+        help="UAVs that can recharge on one UGV at once (default 1)",
+    )
+
+
 def _vehicles(args) -> tuple[UAV, UGV]:
     uav = UAV(
         speed=args.uav_speed,
@@ -101,38 +126,6 @@ def _scenario(args, uav: UAV) -> Scenario:
             return road_scenario(name, args.road, seed=args.seed)
         return free_scenario(name, seed=args.seed, uav=uav)
     return read_scenario(name)
-
-
-def _table(rows, baseline: Plan | None) -> str:
-    head = (
-        f"{'method':<14}{'mission min':>12}{'energy MJ':>11}{'stops':>7}"
-        f"{'flights':>9}{'time vs ugv-only':>18}{'compute s':>11}"
-    )
-    lines = [head, "-" * len(head)]
-    for p in rows:
-        m = p.metrics
-        if baseline is None or p is baseline:
-            vs = "n/a" if baseline is None else "-"
-        else:
-            gain = 1 - m.mission_time / baseline.metrics.mission_time
-            vs = f"{100 * gain:+.1f} %"
-        lines.append(
-            f"{p.method:<14}{m.mission_time / 60:>12.1f}"
-            f"{m.total_energy / 1e6:>11.2f}{len(p.stops):>7}"
-            f"{m.flights:>9}{vs:>18}{p.info.compute_time or 0:>11.1f}"
-        )
-    return "\n".join(lines)
-
-
-def _bound_line(p: Plan) -> str:
-    """The lower bound on any mission and how far this plan is from it."""
-    bound = p.info.lower_bound.bound if p.info.lower_bound else 0.0
-    gap = p.info.gap or 0.0
-    return (
-        f"lower bound on any mission: {bound / 60:.1f} min (gap "
-        f"{100 * gap:.0f} %: no plan can be shorter than "
-        f"{100 * (1 - gap):.0f} % of this {p.method} mission)"
-    )
 
 
 def _try_baseline(scenario, uav, ugv, options) -> Plan | None:
@@ -169,7 +162,16 @@ def cmd_plan(args) -> int:
     uav, ugv = _vehicles(args)
     scenario = _scenario(args, uav)
     options = _options(args)
-    result = plan(scenario, args.method, uav=uav, ugv=ugv, options=options)
+    result = plan(
+        scenario,
+        args.method,
+        uav=uav,
+        ugv=ugv,
+        options=options,
+        uavs=args.uavs,
+        ugvs=args.ugvs,
+        chargers=args.chargers,
+    )
     report = verify(result)
     baseline = (
         result
@@ -178,8 +180,8 @@ def cmd_plan(args) -> int:
     )
     print(scenario.describe())
     rows = [result] if baseline in (None, result) else [result, baseline]
-    print(_table(rows, baseline))
-    print(_bound_line(result))
+    print(plan_table(rows, baseline))
+    print(bound_line(result))
     if args.out:
         result.save(args.out)
         print(f"plan written to {args.out}")
@@ -222,8 +224,8 @@ def cmd_demo(args) -> int:
     for method in METHODS:
         print(f"  planning with {method} ...", flush=True)
         plans.append(plan(scenario, method, uav=uav, ugv=ugv, options=options))
-    print(_table(plans, plans[0]))
-    print(_bound_line(plans[-1]))
+    print(plan_table(plans, plans[0]))
+    print(bound_line(plans[-1]))
     write_scenario(scenario, out / "scenario.json")
     bad = 0
     for p in plans:
@@ -347,6 +349,7 @@ def _plan_parser(sub) -> None:
         "--plot", metavar="FIG.png", help="write the 2D mission figure"
     )
     _vehicle_args(p)
+    _fleet_args(p)
     p.set_defaults(run=cmd_plan)
 
 

@@ -262,3 +262,47 @@ def best_table(rows, method: str = "best", versus: str = "paper-cp") -> str:
             f"{statistics.mean(gaps) if gaps else float('nan'):.1f} |"
         )
     return "\n".join(lines)
+
+
+def plan_table(rows, baseline=None) -> str:
+    """One line per plan: mission, energy, stops, flights, the time saved
+    against ``baseline`` (the UGV alone) and the compute time."""
+    head = (
+        f"{'method':<14}{'mission min':>12}{'energy MJ':>11}{'stops':>7}"
+        f"{'flights':>9}{'time vs ugv-only':>18}{'compute s':>11}"
+    )
+    lines = [head, "-" * len(head)]
+    for p in rows:
+        m = p.metrics
+        if baseline is None or p is baseline:
+            vs = "n/a" if baseline is None else "-"
+        else:
+            base = baseline.metrics.mission_time
+            # An empty scenario: both missions take no time.
+            gain = 1 - m.mission_time / base if base > 0 else 0.0
+            vs = f"{100 * gain:+.1f} %"
+        lines.append(
+            f"{_label(p):<14}{m.mission_time / 60:>12.1f}"
+            f"{m.total_energy / 1e6:>11.2f}{len(p.stops):>7}"
+            f"{m.flights:>9}{vs:>18}{p.info.compute_time or 0:>11.1f}"
+        )
+    return "\n".join(lines)
+
+
+def _label(p) -> str:
+    """The method, with the fleet for a fleet plan (``best 2x1``)."""
+    fleet = getattr(p, "fleet", None)
+    return p.method if fleet is None else f"{p.method} {fleet.k}x{fleet.m}"
+
+
+def bound_line(p) -> str:
+    """The lower bound on any mission and how far this plan is from it."""
+    if p.info.lower_bound is None:
+        return "lower bound: none for this plan"
+    bound = p.info.lower_bound.bound if p.info.lower_bound else 0.0
+    gap = p.info.gap or 0.0
+    return (
+        f"lower bound on any mission: {bound / 60:.1f} min (gap "
+        f"{100 * gap:.0f} %: no plan can be shorter than "
+        f"{100 * (1 - gap):.0f} % of this {p.method} mission)"
+    )

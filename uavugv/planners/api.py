@@ -36,7 +36,7 @@ from ..model.legs import Mode
 from ..model.mission import Plan
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
-from ..solvers.bounds import mission_lower_bound
+from ..solvers.bounds import fleet_lower_bound, mission_lower_bound
 from ..solvers.tour import clear_tour_cache
 from .exhaustive import exhaustive
 from .leapfrog import leapfrog
@@ -139,7 +139,13 @@ def _fleet(scenario, fleet, method, options) -> FleetPlan:
     """A fleet mission: teams, each planned by :func:`plan`."""
     start = time.perf_counter()
     result = plan_fleet(scenario, fleet, method, plan, options=options)
-    info = result.info.replace(compute_time=time.perf_counter() - start)
+    bound = fleet_lower_bound(scenario, fleet.uavs, fleet.ugvs)
+    mission = result.mission_time
+    info = result.info.replace(
+        lower_bound=bound,
+        gap=1 - bound.bound / mission if mission > 0 else 0.0,
+        compute_time=time.perf_counter() - start,
+    )
     return result.replace(info=info)
 
 

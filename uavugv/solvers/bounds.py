@@ -167,14 +167,41 @@ def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
     LowerBound
         ``farthest``, ``work``, ``tour`` and ``bound`` (their maximum).
     """
+    return fleet_lower_bound(scenario, (uav,), (ugv,))
+
+
+def _rate(uav: UAV) -> float:
+    """The most energy a recharge puts back per second, W."""
+    if uav.recharge.model == "rate":
+        return uav.recharge.power
+    return uav.capacity / uav.recharge.time
+
+
+def fleet_lower_bound(scenario: Scenario, uavs, ugvs) -> LowerBound:
+    """The bounds of :func:`mission_lower_bound` for ``k`` UAVs and ``m``
+    UGVs, each valid for every feasible fleet plan.
+
+    **Farthest point**: the fastest vehicle of either kind there and back.
+    **UAV work**: the off-road flight ``D`` is shared, so some UAV flies at
+    least ``D / k``; with the best speed ``v*``, least energy per metre
+    ``e*``, most usable energy ``F*`` and fastest recharge ``rho*`` of the
+    fleet, that UAV needs ``D / (k v*) + max(0, (e* D / k - F*) / rho*)``.
+    **Tour**: the union of every vehicle's closed walk still holds a tour
+    through every point, so the sum of what each can cover in ``T`` (the
+    UGVs ``v_g T``, each UAV ``v_u (T + F_u / rho_u) / (1 + P_u / rho_u)``)
+    is at least Held and Karp's bound ``B``; solved for ``T``.
+    With one UAV and one UGV these are the module docstring's bounds.
+    """
     if scenario.n_points == 0:
         return LowerBound(0.0, 0.0, 0.0, 0.0)
     ground = Ground.of(scenario)
     d = np.hypot(*(scenario.points - np.asarray(scenario.depot)).T)
-    by_air = 2 * d / uav.speed
+    v_air = max(u.speed for u in uavs)
+    v_ground = max(g.speed for g in ugvs)
+    by_air = 2 * d / v_air
     by_road = np.full(len(d), np.inf)
     ok = ground.point_sites >= 0
-    by_road[ok] = 2 * ground.distances[0, ground.point_sites[ok]] / ugv.speed
+    by_road[ok] = 2 * ground.distances[0, ground.point_sites[ok]] / v_ground
     farthest = float(np.max(np.minimum(by_air, by_road)))
     xy = np.vstack([scenario.depot, scenario.points])
     # Held-Karp's ascent, with fewer steps on big instances (each step is a
@@ -182,17 +209,17 @@ def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
     length = held_karp_bound(
         xy, iterations=max(20, min(150, 15_000 // len(xy)))
     )
-    if uav.recharge.model == "rate":
-        rho = uav.recharge.power
-    else:
-        rho = uav.capacity / uav.recharge.time
-    p, fu = uav.power, uav.usable_energy
-    share = 1 + p / rho
-    tour = (length - uav.speed * fu / (rho * share)) / (
-        ugv.speed + uav.speed / share
-    )
-    tour = max(tour, 0.0)
-    flight = off_road_flight(scenario) / uav.speed
-    work = flight + max(0.0, (p * flight - fu) / rho)
+    reach, covered = 0.0, sum(g.speed for g in ugvs)
+    for u in uavs:
+        share = 1 + u.power / _rate(u)
+        reach += u.speed * u.usable_energy / (_rate(u) * share)
+        covered += u.speed / share
+    tour = max((length - reach) / covered, 0.0)
+    k = len(uavs)
+    flight = off_road_flight(scenario) / k / v_air
+    per_metre = min(u.power / u.speed for u in uavs)
+    most = max(u.usable_energy for u in uavs)
+    rho = max(_rate(u) for u in uavs)
+    work = flight + max(0.0, (per_metre * flight * v_air - most) / rho)
     tour = float(tour)
     return LowerBound(farthest, work, tour, max(farthest, work, tour))

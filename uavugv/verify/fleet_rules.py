@@ -197,7 +197,7 @@ def ugv_names_rule(f: FleetRecord) -> list[str]:
     return bad
 
 
-def _most_at_once(intervals) -> tuple[int, float, float]:
+def most_at_once(intervals) -> tuple[int, float, float]:
     """The most intervals open at one instant, and when (a sweep)."""
     events = []
     for t0, t1 in intervals:
@@ -223,7 +223,7 @@ def _capacity_rule(f: FleetRecord, mode: Mode, table, verb, noun):
             for leg in r.uav_legs
             if leg.mode == mode and leg.ugv == gid
         ]
-        most, t0, t1 = _most_at_once(spans)
+        most, t0, t1 = most_at_once(spans)
         limit = table[gid]
         if isinstance(limit, int) and most > limit:
             bad.append(

@@ -1,0 +1,70 @@
+"""Fleet missions by teams: the division of the points, the plans, and
+``best`` never slower with more vehicles."""
+
+from __future__ import annotations
+
+import pytest
+from helpers import assert_valid
+
+from uavugv import free_scenario, plan, road_scenario
+from uavugv.model.fleet import Fleet
+from uavugv.planners.teams import divide
+from uavugv.solvers.bounds import fleet_lower_bound, mission_lower_bound
+
+FAST = {"time_limit": 20.0, "sortie_time_limit": 0.5}
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return free_scenario("small", 12, seed=7)
+
+
+@pytest.mark.parametrize("k, m", [(1, 2), (2, 2), (4, 2), (3, 3)])
+def test_divide_gives_every_point_to_one_team(scenario, k, m):
+    teams = divide(scenario, Fleet.of(k, m), m)
+    assert len(teams) == m
+    ids = sorted(i for t in teams for i in t.points)
+    assert ids == list(range(scenario.n_points))
+    sizes = [len(t.points) for t in teams]
+    assert max(sizes) - min(sizes) <= 1
+    for t in teams:
+        assert t.uavs == tuple(i for i in range(k) if i % m == t.ugv)
+    assert divide(scenario, Fleet.of(k, m), m) == teams  # deterministic
+
+
+@pytest.mark.parametrize("method", ["paper-greedy", "paper-cp", "best"])
+def test_two_teams_verify(scenario, method):
+    p = plan(scenario, method, uavs=2, ugvs=2, **FAST)
+    assert_valid(p)
+    assert p.info.lower_bound.bound <= p.mission_time + 1e-6
+
+
+def test_a_ugv_without_a_uav_serves_its_points_alone():
+    s = road_scenario("small", "A", seed=1)
+    p = plan(s, "paper-cp", uavs=1, ugvs=2, **FAST)
+    assert_valid(p)
+    alone = [t for t in p.info.details.teams if not t.uavs]
+    assert alone and alone[0].method == "ugv-only"
+
+
+def test_best_is_never_slower_with_more_vehicles(scenario):
+    one = plan(scenario, "best", **FAST)
+    for k, m in ((2, 1), (2, 2), (4, 2)):
+        p = plan(scenario, "best", uavs=k, ugvs=m, **FAST)
+        assert_valid(p)
+        assert p.mission_time <= one.mission_time + 1e-6, (k, m)
+
+
+def test_fleet_bound_is_the_single_bound_for_one_pair(scenario):
+    f = Fleet.of()
+    single = mission_lower_bound(scenario, f.uavs[0], f.ugvs[0])
+    assert fleet_lower_bound(scenario, f.uavs, f.ugvs) == single
+
+
+def test_fleet_bound_falls_with_more_vehicles(scenario):
+    bounds = [
+        fleet_lower_bound(scenario, f.uavs, f.ugvs).tour
+        for f in (Fleet.of(1, 1), Fleet.of(2, 1), Fleet.of(2, 2))
+    ]
+    assert bounds[0] >= bounds[1] >= bounds[2]
+    assert bounds[0] > bounds[2]
