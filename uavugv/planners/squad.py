@@ -31,6 +31,7 @@ from ..model.ground import Ground
 from ..model.legs import Leg, Mode, Point
 from ..model.records import PaperDetails
 from ..model.vehicles import UAV, UGV
+from ..solvers.sorties import solve_sorties
 
 
 @dataclass
@@ -319,3 +320,39 @@ def _check_carry(tracks, flew, carry, moved) -> None:
             f"{riding} UAVs must ride at once but the UGV carries {carry}: "
             "raise carry or use fewer UAVs"
         )
+
+
+def depot_sorties(
+    scenario,
+    ids,
+    uavs,
+    time_limit: float,
+    solution_limit: int = 200,
+) -> list[list[Leg]]:
+    """Round trips out of the depot over the points ``ids``, flown by
+    ``uavs`` that recharge at the depot (any number at once) and need no
+    UGV; returns each UAV's legs.
+
+    The trips are the E-VRPTW of a subproblem whose two stops are the
+    depot, planned for the UAV of least range.
+    """
+    depot = (float(scenario.depot[0]), float(scenario.depot[1]))
+    tracks = [UavTrack(u, 0.0, depot, u.capacity) for u in uavs]
+    if not len(ids):
+        return [t.legs for t in tracks]
+    flights = solve_sorties(
+        depot,
+        depot,
+        scenario.points[list(ids)],
+        ids,
+        drive_time=0.0,
+        uav=planning_uav(uavs),
+        time_limit=time_limit,
+        solution_limit=solution_limit,
+    )
+    trips = [r for r in (flights.first, *flights.sorties) if r]
+    points = [tuple(map(float, p)) for p in scenario.points]
+    schedule_round_trips(
+        tracks, depot, trips, points, None, None, charge_at_end=False
+    )
+    return [t.legs for t in tracks]

@@ -23,6 +23,7 @@ UAVs as a team.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from itertools import pairwise
@@ -38,7 +39,7 @@ from ..model.mission import Plan
 from ..model.records import FleetDetails, PaperDetails, TeamRecord
 from ..model.scenario import Scenario
 from ..solvers.bounds import mission_lower_bound
-from .squad import paper_squad, planning_uav
+from .squad import depot_sorties, paper_squad, planning_uav
 
 #: Rotations of the sector cuts tried when dividing the points.
 ROTATIONS = 8
@@ -118,12 +119,20 @@ def plan_fleet(
         The one-UAV planner, called as ``plan_one(sub_scenario, method,
         uav=..., ugv=..., **plan_args)``.
     """
+    start = time.perf_counter()
+    deadline = start + plan_args["options"].time_limit
     options = [
-        _teams_plan(scenario, fleet, method, plan_one, fleet.m, plan_args)
+        _teams_plan(
+            scenario, fleet, method, plan_one, fleet.m, plan_args, deadline
+        )
     ]
-    if method == "best" and fleet.m > 1:
+    # One team of every UAV, the other UGVs home: only with the time for it.
+    spent = time.perf_counter() - start
+    if method == "best" and fleet.m > 1 and _left(deadline) > spent:
         options.append(
-            _teams_plan(scenario, fleet, method, plan_one, 1, plan_args)
+            _teams_plan(
+                scenario, fleet, method, plan_one, 1, plan_args, deadline
+            )
         )
     chosen = min(options, key=lambda p: (p.mission_time, p.total_energy))
     if len(options) > 1:
@@ -142,14 +151,18 @@ def plan_fleet(
     return chosen
 
 
+def _left(deadline: float) -> float:
+    return deadline - time.perf_counter()
+
+
 def _teams_plan(
-    scenario, fleet, method, plan_one, teams, plan_args
+    scenario, fleet, method, plan_one, teams, plan_args, deadline
 ) -> FleetPlan:
     legs: dict[str, tuple[Leg, ...]] = {}
     records, stops = [], []
     for team in divide(scenario, fleet, teams):
         team_legs, record, team_stops = _plan_team(
-            scenario, fleet, team, method, plan_one, plan_args
+            scenario, fleet, team, method, plan_one, plan_args, deadline
         )
         legs.update(team_legs)
         records.append(record)
@@ -170,8 +183,14 @@ def _at_home(depot, fleet: Fleet, vid: str) -> Leg:
     return Leg(Mode.WAIT, 0.0, 0.0, (depot,))
 
 
-def _plan_team(scenario, fleet, team: Team, method, plan_one, plan_args):
-    """The team's legs under fleet ids, its record and its stops."""
+def _plan_team(
+    scenario, fleet, team: Team, method, plan_one, plan_args, deadline
+):
+    """The team's legs under fleet ids, its record and its stops.
+
+    The one-UAV plan always runs; the squad and the depot helpers only
+    while the budget lasts (the helpers need about as long again).
+    """
     ugv_id = fleet.ugv_ids[team.ugv]
     if not team.points:
         return {}, TeamRecord(ugv_id, (), (), "idle", 0.0), []
@@ -183,18 +202,80 @@ def _plan_team(scenario, fleet, team: Team, method, plan_one, plan_args):
             sub, "ugv-only", uav=fleet.uavs[0], ugv=ugv, **plan_args
         )
         return _from_one(one, fleet, team, None, ids, "ugv-only")
-    lead = min(team.uavs, key=lambda i: fleet.uavs[i].range)
+    # The UAV of most range flies with the UGV; the others help.
+    lead = max(team.uavs, key=lambda i: (fleet.uavs[i].range, -i))
     options = []
+    started = time.perf_counter()
     if len(team.uavs) == 1 or method in ("best", "ugv-only"):
         one = plan_one(sub, method, uav=fleet.uavs[lead], ugv=ugv, **plan_args)
         options.append(
             _from_one(one, fleet, team, lead, ids, one.info.chosen or method)
         )
-    if len(team.uavs) > 1 and method != "ugv-only":
+    spent = time.perf_counter() - started
+    several = len(team.uavs) > 1
+    if (
+        several
+        and method != "ugv-only"
+        and (not options or _left(deadline) > 0)
+    ):
         options.append(
             _squad(sub, fleet, team, method, plan_one, plan_args, ids)
         )
+    if several and method == "best" and _left(deadline) > spent:
+        ceiling = min(o[1].mission_time for o in options)
+        helped = _helped(sub, fleet, team, lead, plan_one, plan_args, ids)
+        options += [h for h in helped if h[1].mission_time < ceiling]
     return min(options, key=lambda o: o[1].mission_time)
+
+
+def _helped(sub, fleet, team, lead, plan_one, plan_args, ids):
+    """The lead UAV and the UGV on the points far from the depot, the
+    other UAVs on those near it by round trips out of the depot, where
+    they recharge without the UGV (module docstring of
+    :mod:`uavugv.planners.squad`, :func:`depot_sorties`).
+
+    Tries every point within the helpers' round-trip reach, then the
+    nearer half of them if the helpers would come home last.
+    """
+    helpers = [i for i in team.uavs if i != lead]
+    reach = min(fleet.uavs[i].range for i in helpers) / 2 * (1 - 1e-6)
+    d = np.hypot(*(sub.points - np.asarray(sub.depot)).T)
+    near = [int(j) for j in np.argsort(d, kind="stable") if d[j] <= reach]
+    out = []
+    for share in (near, near[: len(near) // 2]):
+        if not share or len(share) == sub.n_points:
+            continue
+        option = _helped_once(
+            sub, fleet, team, lead, helpers, share, plan_one, plan_args, ids
+        )
+        out.append(option)
+        record = option[1]
+        helper_end = max(option[0][fleet.uav_ids[i]][-1].t1 for i in helpers)
+        if helper_end <= record.mission_time - 1e-9 or len(share) < 2:
+            break
+    return out
+
+
+def _helped_once(
+    sub, fleet, team, lead, helpers, share, plan_one, plan_args, ids
+):
+    rest = [j for j in range(sub.n_points) if j not in set(share)]
+    far = _sub_scenario(sub, rest)
+    ugv = fleet.ugvs[team.ugv]
+    one = plan_one(far, "best", uav=fleet.uavs[lead], ugv=ugv, **plan_args)
+    legs, record, stops = _from_one(
+        one, fleet, team, lead, [ids[j] for j in rest], "best+depot"
+    )
+    limit = plan_args["options"].sortie.time_limit
+    flown = depot_sorties(
+        sub, share, [fleet.uavs[i] for i in helpers], time_limit=limit
+    )
+    for i, own in zip(helpers, flown):
+        legs[fleet.uav_ids[i]] = _renumber(tuple(own), ids)
+    end = max(leg[-1].t1 for leg in legs.values() if leg)
+    uavs = tuple(fleet.uav_ids[i] for i in (lead, *helpers))
+    record = TeamRecord(record.ugv, uavs, tuple(ids), "best+depot", end)
+    return legs, record, stops
 
 
 def _squad(sub, fleet, team, method, plan_one, plan_args, ids):
