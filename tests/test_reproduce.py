@@ -127,3 +127,42 @@ def test_bad_arguments():
         reproduce(suites=("moon",), progress=False)
     with pytest.raises(InputError, match="count"):
         reproduce(count=11, progress=False)
+
+
+def test_fleets_get_their_own_files_and_table(tmp_path):
+    """reproduce(fleets=...) plans each fleet, names its files by it,
+    verifies every plan and writes the fleet table."""
+    out = tmp_path / "fleets"
+    rows = reproduce(
+        suites=("free",),
+        scales=("small",),
+        count=1,
+        methods=("paper-cp",),
+        fleets=((1, 1, 1), (2, 1, 2)),
+        out=out,
+        scenarios=tmp_path / "scenarios",
+        jobs=1,
+        time_limit=20.0,
+        progress=False,
+        figures=False,
+    )
+    assert [r["fleet"] for r in rows] == ["1x1c1", "2x1c2"]
+    assert all(r["valid"] for r in rows)
+    assert rows[1]["plan"].endswith("small-01-paper-cp-2x1c2.json")
+    assert (out / rows[1]["plan"]).exists()
+    text = (out / "results.md").read_text()
+    assert "| free | small | paper-cp | 2x1c2 | 1 |" in text
+    # A rerun reads the fleet plan back instead of planning it again.
+    again = reproduce(
+        suites=("free",),
+        scales=("small",),
+        count=1,
+        methods=("paper-cp",),
+        fleets=((2, 1, 2),),
+        out=out,
+        scenarios=tmp_path / "scenarios",
+        jobs=1,
+        progress=False,
+        figures=False,
+    )
+    assert again[0]["mission_time_min"] == rows[1]["mission_time_min"]

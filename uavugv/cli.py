@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from itertools import product
 from pathlib import Path
 
 from .errors import InfeasibleError, InputError
@@ -85,28 +86,22 @@ def _vehicle_args(p: argparse.ArgumentParser) -> None:
     )
 
 
-def _fleet_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument(
-        "--uavs",
-        type=_positive(int),
-        default=1,
-        metavar="K",
-        help="number of UAVs (default 1)",
-    )
-    p.add_argument(
-        "--ugvs",
-        type=_positive(int),
-        default=1,
-        metavar="M",
-        help="number of UGVs (default 1)",
-    )
-    p.add_argument(
-        "--chargers",
-        type=_positive(int),
-        default=1,
-        metavar="C",
-        help="UAVs that can recharge on one UGV at once (default 1)",
-    )
+def _fleet_args(p: argparse.ArgumentParser, many: bool = False) -> None:
+    """--uavs, --ugvs, --chargers: one number each, or (``many``) lists
+    whose every combination is planned."""
+    for flag, meta, what in (
+        ("--uavs", "K", "number of UAVs"),
+        ("--ugvs", "M", "number of UGVs"),
+        ("--chargers", "C", "UAVs that recharge on one UGV at once"),
+    ):
+        p.add_argument(
+            flag,
+            type=_positive(int),
+            nargs="+" if many else None,
+            default=[1] if many else 1,
+            metavar=meta,
+            help=f"{what} (default 1{'; several: each' if many else ''})",
+        )
 
 
 def _vehicles(args) -> tuple[UAV, UGV]:
@@ -266,6 +261,12 @@ def cmd_reproduce(args) -> int:
         scenarios=args.scenarios,
         name=args.name,
         time_limit=args.time_limit,
+        # One UAV needs one charger: no 1xMc2 fleets.
+        fleets=[
+            f
+            for f in product(args.uavs, args.ugvs, args.chargers)
+            if f[0] > 1 or f[2] == 1
+        ],
     )
     bad = [r for r in rows if r["feasible"] and not r["valid"]]
     refused = sum(not r["feasible"] for r in rows)
@@ -429,6 +430,7 @@ def _reproduce_parser(sub) -> None:
         help="base name of the CSV and Markdown files",
     )
     _time_limit(r, 120.0, "budget per plan, s (default 120)")
+    _fleet_args(r, many=True)
     r.set_defaults(run=cmd_reproduce)
 
 

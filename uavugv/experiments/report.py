@@ -306,3 +306,76 @@ def bound_line(p) -> str:
         f"{100 * gap:.0f} %: no plan can be shorter than "
         f"{100 * (1 - gap):.0f} % of this {p.method} mission)"
     )
+
+
+def _fleet_order(label: str):
+    """Sort ``{k}x{m}c{c}`` labels by UGVs, then UAVs, then chargers."""
+    k, rest = label.split("x")
+    m, c = rest.split("c")
+    return int(m), int(k), int(c)
+
+
+def _column(by, group, names, fleet, key) -> list[float]:
+    suite, scale, recharge, method = group
+    return [
+        float(by[(suite, scale, n, recharge, method, fleet)][key])
+        for n in names
+    ]
+
+
+def fleet_table(rows, single: str = "1x1c1") -> str:
+    """Per suite, scale and method: the mean mission of each fleet
+    (``{uavs}x{ugvs}c{chargers}``) over the scenarios every fleet planned,
+    its change against one UAV and one UGV, how many scenarios it is
+    slower than that, how many plans verify, the most compute and the
+    mean gap to the fleet's lower bound."""
+    by = {
+        (*_key(r), r["method"], r.get("fleet") or single): r
+        for r in rows
+        if r["feasible"]
+    }
+    # Scenarios without the one-UAV plan to compare with are left out.
+    fleets = sorted(
+        {single} | {r.get("fleet") or single for r in rows}, key=_fleet_order
+    )
+    lines = [
+        "| suite | scale | method | fleet | n | mission min | vs 1x1c1 % | "
+        "slower than 1x1c1 | valid | compute max s | gap % |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    groups = sorted(
+        {(r["suite"], r["scale"], r["recharge"], r["method"]) for r in rows},
+        key=lambda g: (g[0], ("small", "medium", "large").index(g[1]), g[3]),
+    )
+    for suite, scale, recharge, method in groups:
+        names = [
+            n
+            for n in _names(rows, suite, scale, recharge)
+            if all(
+                (suite, scale, n, recharge, method, f) in by for f in fleets
+            )
+        ]
+        if not names:
+            continue
+
+        group = (suite, scale, recharge, method)
+        values = lambda fleet, key, g=group, ns=names: _column(  # noqa: E731
+            by, g, ns, fleet, key
+        )
+        base = values(single, "mission_time_min")
+        for fleet in fleets:
+            mine = values(fleet, "mission_time_min")
+            got = [
+                by[(suite, scale, n, recharge, method, fleet)] for n in names
+            ]
+            gaps = [100 * float(r["gap"]) for r in got if r["gap"] != ""]
+            change = 100 * (statistics.mean(mine) / statistics.mean(base) - 1)
+            slower = sum(a > b + 1e-6 for a, b in zip(mine, base))
+            lines.append(
+                f"| {suite} | {scale} | {method} | {fleet} | {len(names)} | "
+                f"{statistics.mean(mine):.1f} | {change:+.1f} | {slower} | "
+                f"{sum(bool(r['valid']) for r in got)} | "
+                f"{max(values(fleet, 'compute_s')):.1f} | "
+                f"{statistics.mean(gaps) if gaps else float('nan'):.1f} |"
+            )
+    return "\n".join(lines)

@@ -14,6 +14,7 @@ import csv
 import sys
 import time
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from itertools import product
 from pathlib import Path
 
 from ..errors import InfeasibleError, InputError
@@ -23,7 +24,13 @@ from ..model.vehicles import UAV, RechargeModel
 from ..planners.api import METHODS, plan
 from ..solvers.bounds import mission_lower_bound
 from ..verify import verify
-from .report import best_table, compute_table, headline, paper_tables
+from .report import (
+    best_table,
+    compute_table,
+    fleet_table,
+    headline,
+    paper_tables,
+)
 from .suites import (
     GENERATED,
     SCALES,
@@ -33,12 +40,23 @@ from .suites import (
     suite_files,
 )
 
+#: The fleet label of one UAV, one UGV and one charger.
+SINGLE = "1x1c1"
+
+
+def fleet_label(uavs: int, ugvs: int, chargers: int) -> str:
+    """``{uavs}x{ugvs}c{chargers}``: ``2x1c1`` is two UAVs on one UGV with
+    one charger."""
+    return f"{uavs}x{ugvs}c{chargers}"
+
+
 COLUMNS = (
     "suite",
     "scale",
     "scenario",
     "method",
     "recharge",
+    "fleet",
     "mission_time_min",
     "energy_mj",
     "uav_energy_mj",
@@ -60,6 +78,7 @@ def _row(task: dict, p=None, reason: str = "") -> dict:
         k: task[k]
         for k in ("suite", "scale", "scenario", "method", "recharge")
     }
+    row["fleet"] = task.get("fleet", SINGLE)
     if p is None:
         row.update(
             mission_time_min="",
@@ -78,7 +97,7 @@ def _row(task: dict, p=None, reason: str = "") -> dict:
         )
         return row
     m = p.metrics
-    known = p.info.lower_bound
+    known = p.info.lower_bound  # always set for fleets
     bound = (known or mission_lower_bound(p.scenario, p.uav, p.ugv)).bound
     row.update(
         mission_time_min=round(m.mission_time / 60, 4),
@@ -103,9 +122,16 @@ def run_task(task: dict) -> dict:
     scenario = load(task["scenario_path"])
     uav = UAV(recharge=RechargeModel(task["recharge"]))
     start = time.perf_counter()
+    k, m, c = task.get("vehicles", (1, 1, 1))
     try:
         p = plan(
-            scenario, task["method"], uav=uav, time_limit=task["time_limit"]
+            scenario,
+            task["method"],
+            uav=uav,
+            time_limit=task["time_limit"],
+            uavs=k,
+            ugvs=m,
+            chargers=c,
         )
     except InfeasibleError as exc:
         task = {**task, "compute_s": round(time.perf_counter() - start, 3)}
@@ -200,6 +226,7 @@ def _executor(executor, jobs: int):
 def _cost(task: dict) -> float:
     """A rough relative cost, to start the longest tasks first."""
     scale = {"small": 1, "medium": 4, "large": 9}[task["scale"]]
+    scale *= sum(task.get("vehicles", (1, 1, 1))[:2]) / 2
     method = {"ugv-only": 1, "paper-greedy": 1, "best": 9}.get(
         task["method"], 6
     )
@@ -215,37 +242,44 @@ def build_tasks(
     out: Path,
     scenarios: Path,
     time_limit: float,
+    fleets=((1, 1, 1),),
 ) -> list[dict]:
+    """One task per scenario, recharge model, fleet and method."""
     tasks = []
     for suite in suites:
         models = ("rate", "constant") if suite == "peer" else recharges
         for scale in scales:
             for path in suite_files(suite, scale, count, scenarios):
                 name = path.stem
-                for recharge in models:
-                    for method in methods:
-                        rel = (
-                            Path("plans")
-                            / suite
-                            / recharge
-                            / f"{name}-{method}.json"
-                        )
-                        tasks.append(
-                            {
-                                "suite": suite,
-                                "scale": scale,
-                                "scenario": name,
-                                "method": method,
-                                "recharge": recharge,
-                                "scenario_path": str(path),
-                                "plan_path": str(out / rel),
-                                "refused_path": str(
-                                    out / rel.with_suffix(".refused.json")
-                                ),
-                                "plan_rel": str(rel),
-                                "time_limit": time_limit,
-                            }
-                        )
+                for recharge, (k, m, c), method in product(
+                    models, fleets, methods
+                ):
+                    label = fleet_label(k, m, c)
+                    tail = "" if label == SINGLE else f"-{label}"
+                    rel = (
+                        Path("plans")
+                        / suite
+                        / recharge
+                        / f"{name}-{method}{tail}.json"
+                    )
+                    tasks.append(
+                        {
+                            "suite": suite,
+                            "scale": scale,
+                            "scenario": name,
+                            "method": method,
+                            "recharge": recharge,
+                            "scenario_path": str(path),
+                            "plan_path": str(out / rel),
+                            "refused_path": str(
+                                out / rel.with_suffix(".refused.json")
+                            ),
+                            "plan_rel": str(rel),
+                            "time_limit": time_limit,
+                            "fleet": label,
+                            "vehicles": (k, m, c),
+                        }
+                    )
     return tasks
 
 
@@ -262,6 +296,7 @@ def reproduce(
     scenarios="data/scenarios",
     name: str = "results",
     time_limit: float = 120.0,
+    fleets=((1, 1, 1),),
     progress=True,
     figures: bool = True,
 ) -> list[dict]:
@@ -285,6 +320,10 @@ def reproduce(
         Folder of the generated suites (written there if missing).
     time_limit
         Planning budget per plan, s.
+    fleets
+        ``(uavs, ugvs, chargers)`` per fleet to plan with. Default one UAV,
+        one UGV, one charger; other fleets' plan files end in
+        ``-{uavs}x{ugvs}c{chargers}``.
 
     Returns
     -------
@@ -315,6 +354,7 @@ def reproduce(
         out,
         Path(scenarios),
         time_limit,
+        tuple(fleets),
     )
     rows: dict[int, dict] = {}
     todo = []
@@ -363,6 +403,8 @@ def write_reports(
         writer.writeheader()
         writer.writerows(rows)
     tmp.replace(out / f"{name}.csv")
+    fleet_rows = [r for r in rows if r.get("fleet", SINGLE) != SINGLE]
+    rows = [r for r in rows if r.get("fleet", SINGLE) == SINGLE]
     text = [
         f"# Benchmark results ({len(rows)} plans)\n",
         "Written by `uavugv reproduce`. Improvement % is over `ugv-only` on "
@@ -378,6 +420,12 @@ def write_reports(
         "",
         paper_tables(rows),
     ]
+    if fleet_rows:
+        text += [
+            "",
+            "## Fleets: mean mission against the number of vehicles\n",
+            fleet_table(rows + fleet_rows),
+        ]
     write_text(out / f"{name}.md", "\n".join(text) + "\n")
     if figures:
         from ..views.plotting.plot_results import write_figures
@@ -392,6 +440,7 @@ def read_results(path) -> list[dict]:
         for r in csv.DictReader(f):
             r["feasible"] = r["feasible"] == "True"
             r["valid"] = r["valid"] == "True"
+            r["fleet"] = r.get("fleet") or SINGLE
             rows.append(r)
     return rows
 

@@ -15,9 +15,11 @@ UAVs as a team.
    with ``best`` the team keeps the shorter of the squad's mission and the
    best one-UAV mission with the other UAVs left at home.
 3. **The fleet plan.** The teams' timelines under the fleet's ids; a UAV
-   or UGV no team uses stays at the depot. With ``best`` the fleet also
-   weighs one team of every UAV on ``ugv1`` (the other UGVs at home) and
-   keeps the shorter, so more vehicles never make ``best`` slower.
+   or UGV no team uses stays at the depot. With one UGV, ``best`` is never
+   slower with more UAVs than with one (the one-UAV plan is a candidate).
+   With several UGVs every UGV gets a team; one team of every UAV (the
+   other UGVs home) is not weighed, as it would double the compute and
+   sectors are far shorter on every suite measured.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ import numpy as np
 from ..errors import InfeasibleError
 from ..model.fleet import Fleet, FleetPlan
 from ..model.ground import Ground
-from ..model.info import Candidate, PlanInfo
+from ..model.info import PlanInfo
 from ..model.legs import Leg, Mode
 from ..model.mission import Plan
 from ..model.records import FleetDetails, PaperDetails, TeamRecord
@@ -119,36 +121,10 @@ def plan_fleet(
         The one-UAV planner, called as ``plan_one(sub_scenario, method,
         uav=..., ugv=..., **plan_args)``.
     """
-    start = time.perf_counter()
-    deadline = start + plan_args["options"].time_limit
-    options = [
-        _teams_plan(
-            scenario, fleet, method, plan_one, fleet.m, plan_args, deadline
-        )
-    ]
-    # One team of every UAV, the other UGVs home: only with the time for it.
-    spent = time.perf_counter() - start
-    if method == "best" and fleet.m > 1 and _left(deadline) > spent:
-        options.append(
-            _teams_plan(
-                scenario, fleet, method, plan_one, 1, plan_args, deadline
-            )
-        )
-    chosen = min(options, key=lambda p: (p.mission_time, p.total_energy))
-    if len(options) > 1:
-        chosen = chosen.replace(
-            info=chosen.info.replace(
-                candidates=tuple(
-                    Candidate(
-                        f"{len(p.info.details.teams)} team(s)",
-                        p.mission_time,
-                        p.total_energy,
-                    )
-                    for p in options
-                )
-            )
-        )
-    return chosen
+    deadline = time.perf_counter() + plan_args["options"].time_limit
+    return _teams_plan(
+        scenario, fleet, method, plan_one, fleet.m, plan_args, deadline
+    )
 
 
 def _left(deadline: float) -> float:
@@ -189,7 +165,8 @@ def _plan_team(
     """The team's legs under fleet ids, its record and its stops.
 
     The one-UAV plan always runs; the squad and the depot helpers only
-    while the budget lasts (the helpers need about as long again).
+    while the budget lasts (as ``best`` itself: with the budget spent, the
+    candidates so far are the answer).
     """
     ugv_id = fleet.ugv_ids[team.ugv]
     if not team.points:
@@ -205,13 +182,11 @@ def _plan_team(
     # The UAV of most range flies with the UGV; the others help.
     lead = max(team.uavs, key=lambda i: (fleet.uavs[i].range, -i))
     options = []
-    started = time.perf_counter()
     if len(team.uavs) == 1 or method in ("best", "ugv-only"):
         one = plan_one(sub, method, uav=fleet.uavs[lead], ugv=ugv, **plan_args)
         options.append(
             _from_one(one, fleet, team, lead, ids, one.info.chosen or method)
         )
-    spent = time.perf_counter() - started
     several = len(team.uavs) > 1
     if (
         several
@@ -221,7 +196,7 @@ def _plan_team(
         options.append(
             _squad(sub, fleet, team, method, plan_one, plan_args, ids)
         )
-    if several and method == "best" and _left(deadline) > spent:
+    if several and method == "best" and _left(deadline) > 0:
         ceiling = min(o[1].mission_time for o in options)
         helped = _helped(sub, fleet, team, lead, plan_one, plan_args, ids)
         options += [h for h in helped if h[1].mission_time < ceiling]
