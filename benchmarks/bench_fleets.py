@@ -1,0 +1,58 @@
+"""The fleet benchmark: mission time against the number of UAVs, chargers
+and UGVs on the free and road suites (medium and large).
+
+Usage::
+
+    python benchmarks/bench_fleets.py [--count 5] [--jobs 2]
+
+Plans ``best`` and ``paper-cp`` with one UAV and one UGV (read back from
+the committed benchmark's plan files, which the same code wrote), 2, 3 and
+4 UAVs on one UGV with one charger, 2 and 4 UAVs with two chargers, and 4
+UAVs on 2 UGVs; writes ``data/results/fleets.{csv,md}`` and the plan files
+under ``data/results/plans`` (fleet plans end in ``-{k}x{m}c{c}``).
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import matplotlib
+
+from uavugv.experiments.reproduce import reproduce
+
+FLEETS = (
+    (1, 1, 1),
+    (2, 1, 1),
+    (3, 1, 1),
+    (4, 1, 1),
+    (2, 1, 2),
+    (4, 1, 2),
+    (4, 2, 1),
+)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--count", type=int, default=5)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--time-limit", type=float, default=120.0)
+    args = parser.parse_args()
+    matplotlib.use("Agg")
+    rows = reproduce(
+        suites=("free", "road"),
+        scales=("medium", "large"),
+        count=args.count,
+        methods=("paper-cp", "best"),
+        fleets=FLEETS,
+        jobs=args.jobs,
+        out="data/results",
+        name="fleets",
+        time_limit=args.time_limit,
+        figures=False,
+    )
+    bad = [r for r in rows if r["feasible"] and not r["valid"]]
+    print(f"{len(rows)} plans, {len(bad)} failing verification")
+
+
+if __name__ == "__main__":
+    main()
