@@ -41,3 +41,28 @@ def test_fuel_curve_breakpoints():
     times, fuel = fuel_curve(LEGS)
     assert times.tolist() == [0.0, 100.0, 100.0, 150.0]
     assert fuel.tolist() == [1000.0, 800.0, 800.0, 900.0]
+
+
+def test_charging_counts_uavs_on_each_ugv():
+    from uavugv import free_scenario, plan
+    from uavugv.verify.fleet_rules import most_at_once
+    from uavugv.views.playback import charging_on, timelines
+
+    p = plan(
+        free_scenario("small", 12, seed=4),
+        "paper-cp",
+        uavs=3,
+        chargers=2,
+        time_limit=20,
+        sortie_time_limit=0.5,
+    )
+    times, count = charging_on(p, "ugv1")
+    spans = [
+        (leg.t0, leg.t1)
+        for vid, legs in timelines(p)
+        if vid.startswith("uav")
+        for leg in legs
+        if leg.mode == "recharge" and leg.ugv == "ugv1"
+    ]
+    assert count.max() == most_at_once(spans)[0] <= 2
+    assert count[-1] == 0 and (times[1:] >= times[:-1]).all()

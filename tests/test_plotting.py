@@ -8,7 +8,7 @@ import matplotlib.pyplot as plt
 import pytest
 
 from uavugv import plan
-from uavugv.experiments.generate import road_scenario
+from uavugv.experiments.generate import free_scenario, road_scenario
 from uavugv.views.plotting import (
     plot_coverage,
     plot_fuel,
@@ -89,3 +89,52 @@ def test_allocation_only_draws_no_flights(road_plan):
     n = road_plan.info.details.subproblems[0].flights
     assert len(with_flights.lines) - len(alone.lines) == n
     plt.close("all")
+
+
+@pytest.fixture(scope="module")
+def fleet_plan():
+    """Two UAVs sharing one charger on one UGV, with a second UGV."""
+    return plan(
+        free_scenario("small", 12, seed=4),
+        "paper-cp",
+        uavs=3,
+        ugvs=2,
+        time_limit=20,
+        sortie_time_limit=0.5,
+    )
+
+
+def test_fleet_map_has_a_legend_entry_per_moving_vehicle(fleet_plan):
+    fig, ax = plt.subplots()
+    plot_mission(fleet_plan, ax=ax)
+    labels = {t.get_text() for t in ax.get_legend().get_texts()}
+    for vid, legs in fleet_plan.legs.items():
+        moves = any(leg.mode in ("fly", "drive") for leg in legs)
+        kind = "flights" if vid.startswith("uav") else "route"
+        assert (f"{vid} {kind}" in labels) == moves
+    colours = {
+        line.get_color()
+        for line in ax.get_lines()
+        if line.get_label().startswith(("uav", "ugv"))
+    }
+    assert len(colours) == len(
+        [label for label in labels if label.startswith(("uav", "ugv"))]
+    )
+    plt.close(fig)
+
+
+def test_fleet_timeline_has_a_row_per_vehicle_and_charger_use(fleet_plan):
+    fig, ax = plt.subplots()
+    plot_timeline(fleet_plan, ax=ax)
+    rows = [t.get_text() for t in ax.get_yticklabels()]
+    assert set(fleet_plan.legs) <= set(rows)
+    assert "ugv1 charging (of 1)" in rows
+    plt.close(fig)
+
+
+def test_fleet_fuel_has_a_curve_per_uav(fleet_plan):
+    fig, ax = plt.subplots()
+    plot_fuel(fleet_plan, ax=ax)
+    labels = {line.get_label() for line in ax.get_lines()}
+    assert {"uav1", "uav2", "uav3"} <= labels
+    plt.close(fig)

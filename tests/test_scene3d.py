@@ -63,3 +63,38 @@ def test_exported_page_is_standalone(small_plan, tmp_path):
     data = base64.b64decode(html[start : html.index('"', start)])
     assert len(data) > 1000
     assert "ws://" not in html and "https://" not in html
+
+
+@pytest.fixture(scope="module")
+def fleet_plan():
+    """Three UAVs on one UGV and a second UGV with its own UAV."""
+    p = plan(
+        free_scenario("small", 12, seed=4),
+        "paper-cp",
+        uavs=3,
+        ugvs=2,
+        time_limit=20,
+        sortie_time_limit=0.5,
+    )
+    assert_valid(p)
+    return p
+
+
+def test_every_vehicle_of_a_fleet_moves(fleet_plan):
+    """One marker per vehicle, each where its own timeline says."""
+    with PlanViewer(fleet_plan) as viewer:
+        assert set(viewer.scene.markers) == set(fleet_plan.legs)
+        t = 0.4 * fleet_plan.mission_time
+        state = viewer.set_time(t)
+        assert set(state) == set(fleet_plan.legs)
+        for vid, legs in fleet_plan.legs.items():
+            x, y, _ = viewer.scene.markers[vid].position
+            xy = state_at(legs, t)["xy"]
+            assert (x, y) == pytest.approx((xy[0] / 1000, xy[1] / 1000))
+        assert "uav3" in viewer.readout.content
+        assert "ugv2" in viewer.readout.content
+
+
+def test_a_fleet_page_exports(fleet_plan, tmp_path):
+    page = export_html(fleet_plan, tmp_path / "fleet.html", frames=5)
+    assert "__VISER_EMBED_DATA__" in page.read_text()

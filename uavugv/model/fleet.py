@@ -17,6 +17,8 @@ from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
 
+import numpy as np
+
 from ..errors import InputError
 from .files import write_json
 from .info import PlanInfo
@@ -233,6 +235,16 @@ class FleetPlan:
     @property
     def stops(self) -> tuple[Point, ...]:
         return self.info.stops
+
+    def visited_by(self):
+        """(n,) per point: 1 visited by a UAV, 2 by a UGV, 3 both."""
+        out = np.zeros(self.scenario.n_points, dtype=np.int64)
+        for vid, legs in self.legs.items():
+            bit = 1 if vid.startswith("uav") else 2
+            for leg in legs:
+                for i in leg.visits:
+                    out[i] |= bit
+        return out
 
     def vehicle_metrics(self) -> dict[str, dict]:
         """Per vehicle id: its end time, energy, flight or drive time."""

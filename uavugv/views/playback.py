@@ -69,3 +69,35 @@ def fuel_curve(legs: tuple[Leg, ...]) -> tuple[np.ndarray, np.ndarray]:
         times += [leg.t0, leg.t1]
         fuel += [leg.fuel0, leg.fuel1]
     return np.asarray(times), np.asarray(fuel)
+
+
+def timelines(plan) -> list[tuple[str, tuple[Leg, ...]]]:
+    """Every vehicle's ``(id, legs)``, UAVs first: ``uav`` and ``ugv`` for
+    a one-UAV plan, ``uav1`` ... ``ugvM`` for a fleet plan."""
+    legs = getattr(plan, "legs", None)
+    if legs is None:
+        return [("uav", plan.uav_legs), ("ugv", plan.ugv_legs)]
+    return list(legs.items())
+
+
+def is_uav(vid: str) -> bool:
+    return vid.startswith("uav")
+
+
+def charging_on(plan, ugv: str) -> tuple[np.ndarray, np.ndarray]:
+    """(times, count) steps: how many UAVs recharge on UGV ``ugv`` over
+    the mission (a fleet plan; the count holds from each time on)."""
+    events = []
+    for vid, legs in timelines(plan):
+        if not is_uav(vid):
+            continue
+        for leg in legs:
+            if leg.mode == "recharge" and leg.ugv == ugv and leg.t1 > leg.t0:
+                events += [(leg.t0, 1), (leg.t1, -1)]
+    events.sort()
+    times, counts, now = [0.0], [0], 0
+    for t, step in events:
+        now += step
+        times.append(t)
+        counts.append(now)
+    return np.asarray(times), np.asarray(counts)

@@ -27,7 +27,7 @@ import numpy as np
 from ..model.files import write_text
 from ..model.legs import Mode
 from ..model.mission import Plan
-from .playback import state_at
+from .playback import is_uav, state_at, timelines
 
 UAV_RGB = (31, 119, 180)
 UGV_RGB = (255, 127, 14)
@@ -36,6 +36,31 @@ STOP_RGB = (214, 39, 40)
 ROAD_RGB = (160, 160, 160)
 RECHARGE_RGB = (44, 160, 44)
 POINT_RGB = (90, 90, 90)
+#: Fleet plans: one colour per vehicle, in id order (UAVs blue to purple,
+#: UGVs orange to brown), the first ones those of a one-UAV plan.
+UAV_FLEET_RGB = (
+    (31, 119, 180),
+    (23, 190, 207),
+    (148, 103, 189),
+    (227, 119, 194),
+    (188, 189, 34),
+)
+UGV_FLEET_RGB = ((255, 127, 14), (140, 86, 75), (127, 127, 127))
+
+
+def vehicle_rgb(vid: str, k: int) -> tuple[int, int, int]:
+    """The colour of vehicle ``vid``, the ``k``-th of its kind."""
+    palette = UAV_FLEET_RGB if is_uav(vid) else UGV_FLEET_RGB
+    return palette[k % len(palette)]
+
+
+def _kinds(plan):
+    """(vid, k-th of its kind, legs) of every vehicle."""
+    seen = {True: 0, False: 0}
+    for vid, legs in timelines(plan):
+        kind = is_uav(vid)
+        yield vid, seen[kind], legs
+        seen[kind] += 1
 
 
 def _segments(path_km: np.ndarray, z: float) -> np.ndarray:
@@ -55,29 +80,38 @@ def _circle(center_km, radius_km: float, n: int = 72) -> np.ndarray:
 
 @dataclass
 class PlanScene:
-    """Handles of a drawn plan; :meth:`set_time` moves the vehicles."""
+    """Handles of a drawn plan; :meth:`set_time` moves the vehicles.
+
+    ``markers`` holds one marker per vehicle id (``uav`` and ``ugv`` for a
+    one-UAV plan, ``uav1`` ... ``ugvM`` for a fleet).
+    """
 
     plan: Plan
-    uav_marker: object
-    ugv_marker: object
+    markers: dict
     altitude: float
 
+    @property
+    def uav_marker(self):
+        return next(m for v, m in self.markers.items() if is_uav(v))
+
+    @property
+    def ugv_marker(self):
+        return next(m for v, m in self.markers.items() if not is_uav(v))
+
     def set_time(self, t: float) -> dict:
-        """Move both markers to time ``t`` (s); returns both states."""
-        uav = state_at(self.plan.uav_legs, t)
-        ugv = state_at(self.plan.ugv_legs, t)
-        z = self.altitude if uav["mode"] == "fly" else 0.08
-        self.uav_marker.position = (
-            uav["xy"][0] / 1000,
-            uav["xy"][1] / 1000,
-            z,
-        )
-        self.ugv_marker.position = (
-            ugv["xy"][0] / 1000,
-            ugv["xy"][1] / 1000,
-            0.04,
-        )
-        return {"uav": uav, "ugv": ugv}
+        """Move every marker to time ``t`` (s); returns each vehicle's
+        state by id."""
+        states = {}
+        for vid, legs in timelines(self.plan):
+            state = state_at(legs, t)
+            if is_uav(vid):
+                z = self.altitude if state["mode"] == "fly" else 0.08
+            else:
+                z = 0.04
+            x, y = state["xy"]
+            self.markers[vid].position = (x / 1000, y / 1000, z)
+            states[vid] = state
+        return states
 
 
 def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
@@ -99,13 +133,23 @@ def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
     _draw_points(scene, plan)
     _draw_stops(scene, plan)
     _draw_routes(scene, plan, altitude)
-    uav_marker = scene.add_icosphere(
-        "/vehicles/uav", radius=0.3, color=UAV_RGB
-    )
-    ugv_marker = scene.add_box(
-        "/vehicles/ugv", color=UGV_RGB, dimensions=(0.6, 0.4, 0.08)
-    )
-    handles = PlanScene(plan, uav_marker, ugv_marker, altitude)
+    markers = {}
+    for vid, k, _ in _kinds(plan):
+        if is_uav(vid):
+            markers[vid] = scene.add_icosphere(
+                f"/vehicles/{vid}", radius=0.3, color=vehicle_rgb(vid, k)
+            )
+        else:
+            markers[vid] = scene.add_box(
+                f"/vehicles/{vid}",
+                color=vehicle_rgb(vid, k),
+                dimensions=(0.6, 0.4, 0.08),
+            )
+        if len(markers) > 2 or getattr(plan, "legs", None) is not None:
+            scene.add_label(
+                f"/vehicles/{vid}/label", vid, position=(0, 0, 0.4)
+            )
+    handles = PlanScene(plan, markers, altitude)
     handles.set_time(0.0)
     return handles
 
@@ -175,7 +219,8 @@ def _draw_points(scene, plan: Plan) -> None:
 
 def _draw_stops(scene, plan: Plan) -> None:
     """Refuel stops with their coverage circles and labels."""
-    radius = plan.uav.coverage_radius / 1000
+    uav = plan.uav if hasattr(plan, "uav") else plan.fleet.uavs[0]
+    radius = uav.coverage_radius / 1000
     for k, stop in enumerate(
         np.asarray(plan.stops).reshape(-1, 2) / 1000, start=1
     ):
@@ -192,26 +237,39 @@ def _draw_stops(scene, plan: Plan) -> None:
 
 
 def _draw_routes(scene, plan: Plan, altitude: float) -> None:
-    """The UGV's route on the ground, the UAV's flights in the air (with
-    climbs and descents) and the recharge markers."""
-    drives = [leg for leg in plan.ugv_legs if leg.mode == Mode.DRIVE]
-    if drives:
-        segs = np.concatenate(
-            [_segments(np.asarray(leg.path) / 1000, 0.01) for leg in drives]
-        )
-        scene.add_line_segments("/ugv_route", segs, UGV_RGB, thickness=0.12)
-    flights = [leg for leg in plan.uav_legs if leg.mode == Mode.FLY]
-    if flights:
-        parts = []
-        for leg in flights:
-            path = np.asarray(leg.path) / 1000
-            parts.append(_segments(path, altitude))
-            for end in (path[0], path[-1]):  # take-off and landing
-                parts.append(np.array([[[*end, 0.0], [*end, altitude]]]))
-        scene.add_line_segments(
-            "/uav_flights", np.concatenate(parts), UAV_RGB, thickness=0.05
-        )
-    recharges = [leg for leg in plan.uav_legs if leg.mode == Mode.RECHARGE]
+    """Each UGV's route on the ground, each UAV's flights in the air (with
+    climbs and descents), in the vehicle's colour; recharge markers."""
+    recharges = []
+    for vid, k, legs in _kinds(plan):
+        colour = vehicle_rgb(vid, k)
+        if not is_uav(vid):
+            drives = [leg for leg in legs if leg.mode == Mode.DRIVE]
+            if drives:
+                segs = np.concatenate(
+                    [
+                        _segments(np.asarray(leg.path) / 1000, 0.01)
+                        for leg in drives
+                    ]
+                )
+                scene.add_line_segments(
+                    f"/routes/{vid}", segs, colour, thickness=0.12
+                )
+            continue
+        flights = [leg for leg in legs if leg.mode == Mode.FLY]
+        if flights:
+            parts = []
+            for leg in flights:
+                path = np.asarray(leg.path) / 1000
+                parts.append(_segments(path, altitude))
+                for end in (path[0], path[-1]):  # take-off and landing
+                    parts.append(np.array([[[*end, 0.0], [*end, altitude]]]))
+            scene.add_line_segments(
+                f"/flights/{vid}",
+                np.concatenate(parts),
+                colour,
+                thickness=0.05,
+            )
+        recharges += [leg for leg in legs if leg.mode == Mode.RECHARGE]
     for k, leg in enumerate(recharges, start=1):
         x, y = np.asarray(leg.start) / 1000
         scene.add_icosphere(
@@ -287,12 +345,23 @@ class PlanViewer:
     def set_time(self, t: float) -> dict:
         """Move the vehicles to time ``t`` (s) and update the read-out."""
         state = self.scene.set_time(t)
-        fuel = state["uav"]["fuel"]
-        share = 100 * fuel / self.plan.uav.capacity if fuel is not None else 0
-        self.readout.content = (
-            f"**t = {t / 60:.1f} min** — UAV {state['uav']['mode']}, "
-            f"fuel {fuel / 1000:.0f} kJ ({share:.0f} %); "
-            f"UGV {state['ugv']['mode']}"
+        parts = []
+        for vid, s in state.items():
+            name = vid.upper() if vid in ("uav", "ugv") else vid
+            if s["fuel"] is None:
+                parts.append(f"{name} {s['mode']}")
+            else:
+                cap = (
+                    self.plan.uav.capacity
+                    if vid == "uav"
+                    else self.plan.fleet.uav(vid).capacity
+                )
+                parts.append(
+                    f"{name} {s['mode']}, fuel {s['fuel'] / 1000:.0f} kJ "
+                    f"({100 * s['fuel'] / cap:.0f} %)"
+                )
+        self.readout.content = f"**t = {t / 60:.1f} min** — " + "; ".join(
+            parts
         )
         return state
 

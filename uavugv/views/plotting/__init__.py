@@ -6,6 +6,8 @@ this package.
 """
 
 from .plot_coverage import plot_coverage as plot_coverage
+from .plot_fleet import plot_fleet_mission as plot_fleet_mission
+from .plot_fleet import plot_fleet_timeline as plot_fleet_timeline
 from .plot_fuel import plot_fuel as plot_fuel
 from .plot_mission import plot_mission as plot_mission
 from .plot_scenario import plot_scenario as plot_scenario

@@ -18,6 +18,11 @@ def plot_mission(plan: Plan, ax=None) -> None:
 
     Points are coloured by the vehicle that visits them.
     """
+    if hasattr(plan, "fleet"):
+        from .plot_fleet import plot_fleet_mission
+
+        plot_fleet_mission(plan, ax=ax)
+        return
     ax = axes(ax)
     scenario = plan.scenario
     draw_ground(ax, scenario, points=False)

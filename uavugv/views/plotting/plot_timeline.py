@@ -8,6 +8,11 @@ from ._style import MODE_COLOURS, axes
 
 def plot_timeline(plan: Plan, ax=None) -> None:
     """Both vehicles' timelines: fly, ride, recharge, wait, drive."""
+    if hasattr(plan, "fleet"):
+        from .plot_fleet import plot_fleet_timeline
+
+        plot_fleet_timeline(plan, ax=ax)
+        return
     if ax is None:
         import matplotlib.pyplot as plt
 
