@@ -42,3 +42,17 @@ def test_best_method_in_the_widget():
     widget.method.value = "best"
     assert widget.plan.method == "best"
     assert_valid(widget.plan)
+
+
+def test_uav_slider_plans_a_fleet():
+    """More UAVs on the slider: a verified fleet plan of the same map, no
+    slower with the paper's framework."""
+    widget = PlannerWidget(n_points=10, seed=2, method="paper-cp")
+    one = widget.plan
+    widget.uavs.value = 3
+    three = widget.plan
+    assert three.fleet.k == 3
+    assert_valid(three)
+    assert three.scenario.extent == one.scenario.extent
+    assert three.mission_time <= one.mission_time + 1e-6
+    assert not widget.uavs.continuous_update

@@ -28,9 +28,10 @@ class PlannerWidget:
 
     Parameters
     ----------
-    capacity_kj, scale_factor, n_points, seed, method
+    capacity_kj, scale_factor, n_points, seed, method, uavs
         Initial values. Defaults: 287.7 kJ, 1.5, 20 points, seed 0,
-        ``paper-greedy``.
+        ``paper-greedy``, one UAV (the slider goes to 4 UAVs on the UGV,
+        which has one charger).
     time_limit
         Planning budget of each re-plan, s. Default 20 s.
     viewer
@@ -47,6 +48,7 @@ class PlannerWidget:
         method: str = "paper-greedy",
         time_limit: float = 20.0,
         viewer=None,
+        uavs: int = 1,
     ) -> None:
         style = {"description_width": "110px"}
         layout = w.Layout(width="420px")
@@ -79,6 +81,15 @@ class PlannerWidget:
             style=style,
             layout=layout,
         )
+        self.uavs = w.IntSlider(
+            value=uavs,
+            min=1,
+            max=4,
+            description="UAVs",
+            continuous_update=False,
+            style=style,
+            layout=layout,
+        )
         self.seed = w.BoundedIntText(
             value=seed, min=0, max=10**6, description="seed", style=style
         )
@@ -94,11 +105,12 @@ class PlannerWidget:
         self.viewer = viewer
         self.cache: dict[tuple, Plan] = {}
         self.last_seconds = 0.0
-        self.plan: Plan | None = None
+        self.plan = None  # a Plan, or a FleetPlan with several UAVs
         for control in (
             self.capacity,
             self.scale,
             self.points,
+            self.uavs,
             self.seed,
             self.method,
         ):
@@ -110,6 +122,7 @@ class PlannerWidget:
                         self.capacity,
                         self.scale,
                         self.points,
+                        self.uavs,
                         self.seed,
                         self.method,
                         self.metrics,
@@ -127,6 +140,7 @@ class PlannerWidget:
             int(self.points.value),
             int(self.seed.value),
             self.method.value,
+            int(self.uavs.value),
         )
 
     def _changed(self, _change) -> None:
@@ -138,7 +152,7 @@ class PlannerWidget:
         start = time.perf_counter()
         try:
             if key not in self.cache:
-                capacity, scale, n, seed, method = key
+                capacity, scale, n, seed, method, uavs = key
                 uav = UAV(capacity=capacity * 1000.0)
                 scenario = free_scenario(scale, n, seed=seed, uav=uav)
                 self.cache[key] = make_plan(
@@ -148,6 +162,7 @@ class PlannerWidget:
                     time_limit=self.time_limit,
                     sortie_time_limit=0.5,
                     cover_max_sets=3,
+                    uavs=uavs,
                 )
         except InputError as exc:
             self.metrics.value = f"<b>cannot plan:</b> {exc}"
