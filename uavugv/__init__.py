@@ -22,6 +22,8 @@ from .errors import InputError as InputError
 from .experiments.generate import free_scenario as free_scenario
 from .experiments.generate import grid_scenario as grid_scenario
 from .experiments.generate import road_scenario as road_scenario
+from .model.fleet import Fleet as Fleet
+from .model.fleet import FleetPlan as FleetPlan
 from .model.ground import Ground as Ground
 from .model.info import PlanInfo as PlanInfo
 from .model.io import read_scenario as read_scenario
