@@ -1,6 +1,8 @@
 """Scenarios and road networks: validation with messages that say how to
 fix the input, read-only arrays, shortest road paths."""
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -82,3 +84,25 @@ def test_split_road_lies_on_the_road():
         assert (y == 0 and 0 < x < 1000) or (x == 1000 and 0 < y < 2000)
     with pytest.raises(InputError, match="spacing"):
         road.split(0)
+
+
+def test_dijkstra_and_floyd_warshall_agree(monkeypatch):
+    """Big networks take Dijkstra: the same distances as Floyd-Warshall,
+    and every path as long as its distance."""
+    import uavugv.model.scenario as sc
+
+    rng = np.random.default_rng(5)
+    nodes = rng.uniform(0, 5000, (60, 2))
+    edges = [(i, i + 1) for i in range(59)]
+    edges += [tuple(rng.choice(60, 2, replace=False)) for _ in range(40)]
+    floyd = sc.RoadNetwork(nodes, edges)
+    monkeypatch.setattr(sc, "DIJKSTRA_FROM", 10)
+    fast = sc.RoadNetwork(nodes, edges)
+    assert np.allclose(fast.distances, floyd.distances, rtol=1e-12)
+    for i, j in [(0, 59), (7, 33), (58, 2), (5, 5)]:
+        path = fast.path(i, j)
+        assert path[0] == i and path[-1] == j
+        length = sum(
+            np.hypot(*(nodes[a] - nodes[b])) for a, b in itertools.pairwise(path)
+        )
+        assert length == pytest.approx(fast.distances[i, j])

@@ -39,6 +39,7 @@ ALLOWED = {
         "experiments",
         "views",
     },
+    "cli_files": {"errors", "model", "experiments", "views"},
     "__init__": {
         "errors",
         "model",
@@ -50,7 +51,7 @@ ALLOWED = {
 }
 #: Layers that may import views (which load matplotlib, viser,
 #: ipywidgets) only inside functions, never at import time.
-LAZY_VIEWS = {"experiments", "cli"}
+LAZY_VIEWS = {"experiments", "cli", "cli_files"}
 
 
 def _modules():

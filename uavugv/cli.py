@@ -11,6 +11,12 @@ import sys
 from itertools import product
 from pathlib import Path
 
+from .cli_files import (
+    add_from_osm,
+    read_scenario_noted,
+    write_geojson,
+    write_views,
+)
 from .errors import InfeasibleError, InputError
 from .experiments.generate import (
     FREE_PRESETS,
@@ -20,7 +26,7 @@ from .experiments.generate import (
 )
 from .experiments.report import bound_line, plan_table
 from .model.files import read_json
-from .model.io import read_scenario, write_scenario
+from .model.io import write_scenario
 from .model.mission import Plan
 from .model.scenario import Scenario
 from .model.vehicles import UAV, UGV, RechargeModel
@@ -120,7 +126,7 @@ def _scenario(args, uav: UAV) -> Scenario:
         if args.road:
             return road_scenario(name, args.road, seed=args.seed)
         return free_scenario(name, seed=args.seed, uav=uav)
-    return read_scenario(name)
+    return read_scenario_noted(name)
 
 
 def _try_baseline(scenario, uav, ugv, options) -> Plan | None:
@@ -130,32 +136,14 @@ def _try_baseline(scenario, uav, ugv, options) -> Plan | None:
         return None
 
 
-def _write_views(result: Plan, html: str | None, png: str | None) -> None:
-    """The 3D page and the 2D mission figure, where asked for."""
-    if png:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from .views.plotting import plot_mission
-
-        Path(png).parent.mkdir(parents=True, exist_ok=True)
-        fig, ax = plt.subplots(figsize=(8, 8))
-        plot_mission(result, ax=ax)
-        fig.savefig(png, dpi=120, bbox_inches="tight")
-        plt.close(fig)
-        print(f"2D mission figure written to {png}")
-    if html:
-        from .views.scene3d import export_html
-
-        export_html(result, html)
-        print(f"3D view written to {html}")
-
-
 def cmd_plan(args) -> int:
     uav, ugv = _vehicles(args)
     scenario = _scenario(args, uav)
+    if args.geojson and not scenario.crs:
+        raise InputError(
+            f"{args.scenario} has no \"crs\": --geojson needs a scenario "
+            "read from a map (GeoJSON or uavugv from-osm)"
+        )
     options = _options(args)
     result = plan(
         scenario,
@@ -180,7 +168,8 @@ def cmd_plan(args) -> int:
     if args.out:
         result.save(args.out)
         print(f"plan written to {args.out}")
-    _write_views(result, args.html, args.plot)
+    write_views(result, args.html, args.plot)
+    write_geojson(result, args.geojson)
     if not report.ok:
         print(f"the plan FAILS verification: {report}", file=sys.stderr)
         return 1
@@ -228,9 +217,7 @@ def cmd_demo(args) -> int:
         report = verify(read_json(path))
         print(f"{path}: {report}")
         bad += not report.ok
-    _write_views(
-        plans[-1], str(out / "mission.html"), str(out / "mission.png")
-    )
+    write_views(plans[-1], str(out / "mission.html"), str(out / "mission.png"))
     return 1 if bad else 0
 
 
@@ -349,6 +336,11 @@ def _plan_parser(sub) -> None:
     p.add_argument(
         "--plot", metavar="FIG.png", help="write the 2D mission figure"
     )
+    p.add_argument(
+        "--geojson",
+        metavar="MISSION.geojson",
+        help="write the mission in lon/lat (a scenario read from a map)",
+    )
     _vehicle_args(p)
     _fleet_args(p)
     p.set_defaults(run=cmd_plan)
@@ -446,6 +438,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _plan_parser(sub)
     _generate_parser(sub)
+    add_from_osm(sub)
     v = sub.add_parser(
         "verify", help="check plan files against every rule of a mission"
     )

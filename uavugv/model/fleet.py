@@ -21,6 +21,7 @@ import numpy as np
 
 from ..errors import InputError
 from .files import write_json
+from .geojson import mission_geojson
 from .info import PlanInfo
 from .legs import Leg, Metrics, Mode, Point, compute_metrics
 from .mission import Plan, _scenario_of, uav_from_dict, ugv_from_dict
@@ -312,6 +313,7 @@ class FleetPlan:
             "depot": list(s.depot),
             "points": s.points.tolist(),
             "road": None if s.road is None else s.road.to_dict(),
+            **({"crs": s.crs} if s.crs else {}),
             "uavs": [
                 {"id": vid, **uav.to_dict()}
                 for vid, uav in zip(f.uav_ids, f.uavs)
@@ -331,6 +333,11 @@ class FleetPlan:
             },
             "info": self.info.to_dict(),
         }
+
+    def to_geojson(self) -> dict:
+        """Every vehicle's mission in longitude/latitude
+        (:func:`uavugv.model.geojson.mission_geojson`)."""
+        return mission_geojson(self)
 
     def save(self, path) -> Path:
         """Write the plan file atomically."""

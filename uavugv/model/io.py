@@ -16,6 +16,7 @@ import numpy as np
 
 from ..errors import InputError
 from .files import read_json, write_json
+from .geojson import scenario_from_geojson, scenario_to_geojson
 from .scenario import RoadNetwork, Scenario
 
 SCENARIO_FORMAT = "uavugv-scenario/1"
@@ -64,8 +65,17 @@ def scenario_from_dict(data: dict, name: str = "") -> Scenario:
         road = RoadNetwork(scaled("road_nodes", nodes), edges)
     elif len(edges):
         raise InputError("road_edges given but no road_nodes")
+    crs = data.get("crs")
+    if crs is not None and not isinstance(crs, str):
+        raise InputError(
+            f"crs must be a string like 'EPSG:32635', got {crs!r}"
+        )
     return Scenario(
-        tuple(depot), targets, road, name=str(data.get("name") or name)
+        tuple(depot),
+        targets,
+        road,
+        name=str(data.get("name") or name),
+        crs=crs,
     )
 
 
@@ -81,12 +91,18 @@ def scenario_to_dict(scenario: Scenario) -> dict:
     if scenario.road is not None:
         out["road_nodes"] = scenario.road.nodes.tolist()
         out["road_edges"] = scenario.road.edges.tolist()
+    if scenario.crs:
+        out["crs"] = scenario.crs
     return out
 
 
 def read_scenario(path) -> Scenario:
-    """Read a scenario file (the project's or the exchange format)."""
+    """Read a scenario file: the project's or the exchange format, or a
+    GeoJSON map (``.geojson``, :mod:`uavugv.model.geojson`; what the
+    reading leaves out is in :func:`read_map`'s notes)."""
     path = Path(path)
+    if path.suffix.lower() == ".geojson":
+        return read_map(path).scenario
     data = read_json(path)
     try:
         return scenario_from_dict(data, name=path.stem)
@@ -94,6 +110,20 @@ def read_scenario(path) -> Scenario:
         raise InputError(f"{path}: {exc}") from None
 
 
+def read_map(path):
+    """A GeoJSON map and the notes of its reading
+    (:class:`~uavugv.model.geojson.MapImport`)."""
+    path = Path(path)
+    data = read_json(path)
+    try:
+        return scenario_from_geojson(data, name=path.stem)
+    except InputError as exc:
+        raise InputError(f"{path}: {exc}") from None
+
+
 def write_scenario(scenario: Scenario, path) -> Path:
-    """Write a scenario file atomically."""
+    """Write a scenario file atomically (``.geojson``: as a map, for a
+    scenario with a ``crs``)."""
+    if Path(path).suffix.lower() == ".geojson":
+        return write_json(path, scenario_to_geojson(scenario))
     return write_json(path, scenario_to_dict(scenario))

@@ -12,6 +12,7 @@ import numpy as np
 
 from ..errors import InputError
 from .files import read_json, write_json
+from .geojson import mission_geojson
 from .info import PlanInfo
 from .legs import Leg, Metrics, Point, compute_metrics
 from .scenario import RoadNetwork, Scenario
@@ -102,6 +103,7 @@ class Plan:
             "depot": list(s.depot),
             "points": s.points.tolist(),
             "road": None if s.road is None else s.road.to_dict(),
+            **({"crs": s.crs} if s.crs else {}),
             "uav": self.uav.to_dict(),
             "ugv": self.ugv.to_dict(),
             "uav_legs": [leg.to_dict() for leg in self.uav_legs],
@@ -113,6 +115,12 @@ class Plan:
             },
             "info": self.info.to_dict(),
         }
+
+    def to_geojson(self) -> dict:
+        """The mission in longitude/latitude, styled for GIS tools
+        (:func:`uavugv.model.geojson.mission_geojson`; the scenario needs a
+        ``crs``)."""
+        return mission_geojson(self)
 
     def save(self, path) -> Path:
         """Write the plan file atomically (no partial file on failure)."""
@@ -146,6 +154,7 @@ def _scenario_of(d: dict) -> Scenario:
         points=d["points"],
         road=None if not road else RoadNetwork(road["nodes"], road["edges"]),
         name=d.get("name", ""),
+        crs=d.get("crs"),
     )
 
 

@@ -42,6 +42,11 @@ def _as_points(name: str, value, allow_empty: bool = True) -> np.ndarray:
     return array
 
 
+#: Above this many nodes shortest paths come from Dijkstra, not
+#: Floyd-Warshall (:meth:`RoadNetwork._shortest`).
+DIJKSTRA_FROM = 600
+
+
 @dataclass(frozen=True, eq=False)
 class RoadNetwork:
     """Road nodes joined by straight edges; the UGV drives only on them.
@@ -94,10 +99,14 @@ class RoadNetwork:
 
     @cached_property
     def _shortest(self) -> tuple[np.ndarray, np.ndarray]:
-        # Floyd-Warshall with a next-hop matrix: road graphs here have at
-        # most a few hundred nodes, where this is fast in numpy and gives
-        # every path at once.
+        # Floyd-Warshall with a next-hop matrix: on the few hundred nodes of
+        # the generated suites it is fast in numpy and gives every path at
+        # once. Beyond DIJKSTRA_FROM nodes (real street maps) Dijkstra from
+        # every node (scipy's sparse graph search) is far faster; both give
+        # shortest paths, which may differ between equally short ones.
         n = len(self.nodes)
+        if n > DIJKSTRA_FROM:
+            return self._dijkstra()
         dist = np.full((n, n), np.inf)
         np.fill_diagonal(dist, 0.0)
         nxt = np.full((n, n), -1, dtype=np.int64)
@@ -113,6 +122,26 @@ class RoadNetwork:
             if better.any():
                 dist = np.where(better, via, dist)
                 nxt = np.where(better, nxt[:, k : k + 1], nxt)
+        dist.setflags(write=False)
+        nxt.setflags(write=False)
+        return dist, nxt
+
+    def _dijkstra(self) -> tuple[np.ndarray, np.ndarray]:
+        """Distances and next hops by Dijkstra from every node: the next
+        hop from i towards j is j's predecessor on the search from j."""
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import dijkstra
+
+        n = len(self.nodes)
+        i, j = self.edges[:, 0], self.edges[:, 1]
+        length = np.hypot(*(self.nodes[i] - self.nodes[j]).T)
+        graph = coo_matrix((length, (i, j)), shape=(n, n)).tocsr()
+        dist, pred = dijkstra(graph, directed=False, return_predecessors=True)
+        # pred[j, i] is the node before i on a shortest path from j, so the
+        # node after i on the way to j (undirected, the same path).
+        nxt = pred.T.astype(np.int64)
+        nxt[np.arange(n), np.arange(n)] = np.arange(n)
+        nxt[~np.isfinite(dist)] = -1
         dist.setflags(write=False)
         nxt.setflags(write=False)
         return dist, nxt
@@ -191,12 +220,17 @@ class Scenario:
         in straight lines. On a road network the depot must be a road node.
     name
         A label for tables and plots.
+    crs
+        The metric CRS of the coordinates (``"EPSG:32635"``) when the
+        scenario came from a map, so that plans can be put back on it;
+        ``None`` for synthetic scenarios.
     """
 
     depot: tuple[float, float]
     points: np.ndarray
     road: RoadNetwork | None = None
     name: str = ""
+    crs: str | None = None
 
     def __post_init__(self) -> None:
         depot = _as_points("depot", [self.depot], allow_empty=False)[0]

@@ -99,6 +99,7 @@ def _sub_scenario(scenario: Scenario, ids) -> Scenario:
         points=scenario.points[list(ids)].reshape(-1, 2),
         road=scenario.road,
         name=scenario.name,
+        crs=scenario.crs,
     )
 
 
