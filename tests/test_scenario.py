@@ -102,7 +102,6 @@ def test_dijkstra_and_floyd_warshall_agree(monkeypatch):
     for i, j in [(0, 59), (7, 33), (58, 2), (5, 5)]:
         path = fast.path(i, j)
         assert path[0] == i and path[-1] == j
-        length = sum(
-            np.hypot(*(nodes[a] - nodes[b])) for a, b in itertools.pairwise(path)
-        )
+        hops = itertools.pairwise(path)
+        length = sum(np.hypot(*(nodes[a] - nodes[b])) for a, b in hops)
         assert length == pytest.approx(fast.distances[i, j])
