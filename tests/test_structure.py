@@ -31,6 +31,7 @@ ALLOWED = {
     },
     "views": {"errors", "model", "planners", "experiments"},
     "cli": {
+        "cli_files",
         "errors",
         "model",
         "solvers",
