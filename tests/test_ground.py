@@ -1,6 +1,8 @@
 """The UGV's ground: stop candidates, driving distances, paths and the
 points it passes over."""
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -47,3 +49,54 @@ def test_unreachable_road_nodes_are_no_sites():
     g = Ground.of(s)
     assert g.n_sites == 2
     assert g.site_nodes.tolist() == [0, 1]
+
+
+def _street_grid(side: int, block: float = 50.0):
+    from uavugv import RoadNetwork, Scenario
+
+    ij = np.array([(i, j) for i in range(side) for j in range(side)])
+    k = ij[:, 0] * side + ij[:, 1]
+    edges = [(a, a + 1) for a in k if (a + 1) % side]
+    edges += [(a, a + side) for a in k if a + side < side * side]
+    rng = np.random.default_rng(3)
+    points = rng.uniform(0, (side - 1) * block, (12, 2))
+    points[:4] = ij[rng.choice(len(ij), 4, replace=False)] * block  # on it
+    return Scenario((0.0, 0.0), points, RoadNetwork(ij * block, edges))
+
+
+def test_a_street_map_gets_sampled_sites_and_searches_from_them():
+    """Beyond ALL_PAIRS_UP_TO nodes: the depot, the points' nodes and
+    about MAP_SITES spread nodes are sites; their distances are the true
+    grid (Manhattan) distances, and every drive follows road edges."""
+    from uavugv.model import ground as g
+
+    s = _street_grid(56)  # 3136 nodes
+    assert len(s.road.nodes) > g.ALL_PAIRS_UP_TO
+    ground = Ground.of(s)
+    assert ground.predecessors is not None
+    assert ground.site_nodes[0] == s.depot_node
+    assert ground.n_sites <= g.MAP_SITES + 1 + 4 + 50
+    on = s.point_nodes[s.point_nodes >= 0]
+    assert set(on.tolist()) <= set(ground.site_nodes.tolist())
+    manhattan = np.abs(ground.sites[:, None] - ground.sites[None]).sum(axis=2)
+    assert np.allclose(ground.distances, manhattan)
+    edges = {tuple(e) for e in s.road.edges.tolist()}
+    for a, b in [(0, 5), (7, 0), (3, ground.n_sites - 1)]:
+        path, _ = ground.drive(a, b)
+        nodes = [s.road.nearest_node(p)[0] for p in path]
+        for u, v in itertools.pairwise(nodes):
+            assert (u, v) in edges or (v, u) in edges
+        length = sum(
+            np.hypot(*np.subtract(q, p)) for p, q in itertools.pairwise(path)
+        )
+        assert length == pytest.approx(ground.distances[a, b])
+
+
+def test_a_street_map_plans_and_verifies():
+    from helpers import assert_valid
+
+    from uavugv import plan
+
+    s = _street_grid(56)
+    for method in ("paper-greedy", "best"):
+        assert_valid(plan(s, method, time_limit=20, sortie_time_limit=0.5))

@@ -141,7 +141,7 @@ def cmd_plan(args) -> int:
     scenario = _scenario(args, uav)
     if args.geojson and not scenario.crs:
         raise InputError(
-            f"{args.scenario} has no \"crs\": --geojson needs a scenario "
+            f'{args.scenario} has no "crs": --geojson needs a scenario '
             "read from a map (GeoJSON or uavugv from-osm)"
         )
     options = _options(args)

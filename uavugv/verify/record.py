@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from ..model.legs import Leg, Metrics
 from ..model.legs import compute_metrics as _metrics
@@ -82,12 +83,30 @@ class PlanRecord:
             return self.ugv_legs
         return self.ugvs.get(leg.ugv, ()) if leg.ugv is not None else ()
 
+    @cached_property
+    def _node_cells(self) -> dict[tuple[int, int], list[int]]:
+        """Road nodes by cell of side POS_TOL, so that a lookup is a few
+        dict probes, not a pass over every node (street maps)."""
+        cells: dict[tuple[int, int], list[int]] = {}
+        for k, (x, y) in enumerate(self.road_nodes):
+            if finite(x, y):
+                key = (math.floor(x / POS_TOL), math.floor(y / POS_TOL))
+                cells.setdefault(key, []).append(k)
+        return cells
+
     def node_at(self, p) -> int | None:
-        """The road node at ``p``, if any."""
-        for k, q in enumerate(self.road_nodes):
-            if close(p, q):
-                return k
-        return None
+        """The road node at ``p`` (the first, within POS_TOL), if any."""
+        if not finite(*p):
+            return None
+        cx, cy = math.floor(p[0] / POS_TOL), math.floor(p[1] / POS_TOL)
+        found = [
+            k
+            for dx in (-1, 0, 1)
+            for dy in (-1, 0, 1)
+            for k in self._node_cells.get((cx + dx, cy + dy), ())
+            if close(p, self.road_nodes[k])
+        ]
+        return min(found) if found else None
 
     def metrics(self) -> Metrics:
         """The metrics the legs give."""
