@@ -56,3 +56,28 @@ def test_uav_slider_plans_a_fleet():
     assert three.scenario.extent == one.scenario.extent
     assert three.mission_time <= one.mission_time + 1e-6
     assert not widget.uavs.continuous_update
+
+
+def test_capacity_keeps_the_map_and_changes_the_plan():
+    """More fuel: the same points, fewer stops; the scale factor that
+    follows from the capacity is shown; the status line is cleared."""
+    import numpy as np
+
+    widget = PlannerWidget(
+        capacity_kj=287.7, scale_factor=3.0, n_points=15, seed=0
+    )
+    before = widget.plan
+    widget.capacity.value = 550.0
+    after = widget.plan
+    assert np.array_equal(after.scenario.points, before.scenario.points)
+    assert len(after.stops) < len(before.stops)
+    assert after.uav.capacity == 550_000
+    assert "scale factor 0.82 at 550 kJ" in widget.scale_note.value
+    assert widget.status.value == ""
+    assert_valid(after)
+    # The scale factor makes a new map, at the capacity set now.
+    widget.scale.value = 1.5
+    assert not np.array_equal(
+        widget.plan.scenario.points, after.scenario.points
+    )
+    assert "scale factor 1.50 at 550 kJ" in widget.scale_note.value

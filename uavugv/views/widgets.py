@@ -1,21 +1,30 @@
 """Sliders that re-plan: fuel capacity and scale factor (ipywidgets).
 
 :class:`PlannerWidget` shows sliders for the UAV's capacity and the map's
-scale factor, with controls for the number of points, the seed and the
-method. A plan is made only when a slider is released
-(``continuous_update=False``) and every plan is cached by its parameters,
-so going back to a setting is instant. Each re-plan refreshes the 2D
-mission figure, the metrics table and, if one is attached, the 3D view.
+scale factor, with controls for the number of points, the number of UAVs,
+the seed and the method (every method, ``best`` included).
+
+- **Capacity keeps the map**: dragging it re-plans the same scenario with
+  more or less fuel (fewer or more stops, longer or shorter flights); the
+  scale factor that follows from the new capacity is shown beside it.
+- **Scale factor changes the map**: a new scenario whose side follows from
+  the scale factor at the capacity set now (paper Eq. 20).
+
+A plan is made only when a control is released (``continuous_update=False``)
+and every plan is cached by its settings, so going back is instant. While
+a plan is made the status line says so; then the 2D mission figure, the
+metrics table and, if one is attached, the 3D view follow.
 """
 
 from __future__ import annotations
 
+import math
 import time
 
 import ipywidgets as w
 import matplotlib.pyplot as plt
 
-from ..errors import InputError
+from ..errors import InfeasibleError, InputError
 from ..experiments.generate import free_scenario
 from ..model.mission import Plan
 from ..model.vehicles import UAV
@@ -100,10 +109,16 @@ class PlannerWidget:
             style=style,
         )
         self.metrics = w.HTML()
+        self.status = w.HTML()
+        self.scale_note = w.HTML()
         self.figure = w.Output(layout=w.Layout(width="520px"))
         self.time_limit = time_limit
         self.viewer = viewer
         self.cache: dict[tuple, Plan] = {}
+        # The map is made at the capacity set when the scale factor (or
+        # points, seed) last changed; capacity alone keeps it.
+        self.map_capacity = capacity_kj
+        self.scenarios: dict[tuple, object] = {}
         self.last_seconds = 0.0
         self.plan = None  # a Plan, or a FleetPlan with several UAVs
         for control in (
@@ -125,6 +140,8 @@ class PlannerWidget:
                         self.uavs,
                         self.seed,
                         self.method,
+                        self.scale_note,
+                        self.status,
                         self.metrics,
                     ]
                 ),
@@ -136,15 +153,48 @@ class PlannerWidget:
     def key(self) -> tuple:
         return (
             round(self.capacity.value, 3),
-            round(self.scale.value, 3),
-            int(self.points.value),
-            int(self.seed.value),
+            self.map_key(),
             self.method.value,
             int(self.uavs.value),
         )
 
-    def _changed(self, _change) -> None:
+    def map_key(self) -> tuple:
+        """What the map depends on: scale factor, points, seed and the
+        capacity it was made at."""
+        return (
+            round(self.scale.value, 3),
+            int(self.points.value),
+            int(self.seed.value),
+            round(self.map_capacity, 3),
+        )
+
+    def _changed(self, change) -> None:
+        if change.owner in (self.scale, self.points, self.seed):
+            # A new map, made at the capacity set now.
+            self.map_capacity = self.capacity.value
         self.replan()
+
+    @property
+    def map_side(self) -> float:
+        """Side of the map, m (paper Eq. 20 at the map's capacity)."""
+        uav = UAV(capacity=self.map_capacity * 1000.0)
+        return math.sqrt(self.scale.value * math.pi) * uav.coverage_radius
+
+    @property
+    def effective_scale(self) -> float:
+        """The map's scale factor for the capacity set now: map area over
+        the coverage area of one charge."""
+        uav = UAV(capacity=self.capacity.value * 1000.0)
+        return self.map_side**2 / (math.pi * uav.coverage_radius**2)
+
+    def scenario(self):
+        """The map of the current settings (cached)."""
+        key = self.map_key()
+        if key not in self.scenarios:
+            scale, n, seed, capacity = key
+            uav = UAV(capacity=capacity * 1000.0)
+            self.scenarios[key] = free_scenario(scale, n, seed=seed, uav=uav)
+        return self.scenarios[key]
 
     def replan(self) -> Plan | None:
         """Plan for the current settings (cached) and refresh the views."""
@@ -152,9 +202,13 @@ class PlannerWidget:
         start = time.perf_counter()
         try:
             if key not in self.cache:
-                capacity, scale, n, seed, method, uavs = key
+                capacity, _, method, uavs = key
+                self.status.value = (
+                    f"<i>re-planning with {method} "
+                    f"(up to {self.time_limit:.0f} s) ...</i>"
+                )
                 uav = UAV(capacity=capacity * 1000.0)
-                scenario = free_scenario(scale, n, seed=seed, uav=uav)
+                scenario = self.scenario()
                 self.cache[key] = make_plan(
                     scenario,
                     method,
@@ -164,9 +218,11 @@ class PlannerWidget:
                     cover_max_sets=3,
                     uavs=uavs,
                 )
-        except InputError as exc:
+        except (InputError, InfeasibleError) as exc:
+            self.status.value = ""
             self.metrics.value = f"<b>cannot plan:</b> {exc}"
             return None
+        self.status.value = ""
         self.last_seconds = time.perf_counter() - start
         self.plan = self.cache[key]
         self._refresh()
@@ -175,6 +231,10 @@ class PlannerWidget:
     def _refresh(self) -> None:
         p = self.plan
         m = p.metrics
+        self.scale_note.value = (
+            f"map {self.map_side / 1000:.1f} km: scale factor "
+            f"{self.effective_scale:.2f} at {self.capacity.value:.0f} kJ"
+        )
         self.metrics.value = (
             "<table>"
             f"<tr><td>mission</td><td>{m.mission_time / 60:.1f} min</td></tr>"
