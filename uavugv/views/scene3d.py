@@ -11,7 +11,10 @@ fuel read-out; :func:`export_html` writes a standalone page (viser's own
 offline client) that replays the mission.
 
 Scene units are kilometres, z up; the UAV's altitude is drawn exaggerated
-(``altitude``, default 1 km) so that flights stand out from the ground.
+(``altitude``, default a 20th of the map) so that flights stand out; markers
+and lines scale with the map (:func:`scene_unit`), the camera frames the
+whole scenario, stops are labelled with their arrival and departure, and
+the viewer's panel holds the time control, a read-out and a colour key.
 """
 
 from __future__ import annotations
@@ -69,7 +72,7 @@ def _segments(path_km: np.ndarray, z: float) -> np.ndarray:
     return np.stack([p[:-1], p[1:]], axis=1)
 
 
-def _circle(center_km, radius_km: float, n: int = 72) -> np.ndarray:
+def _circle(center_km, radius_km: float, n: int = 360) -> np.ndarray:
     a = np.linspace(0, 2 * np.pi, n + 1)
     ring = np.c_[
         center_km[0] + radius_km * np.cos(a),
@@ -89,6 +92,7 @@ class PlanScene:
     plan: Plan
     markers: dict
     altitude: float
+    unit: float = 0.25
 
     @property
     def uav_marker(self):
@@ -105,16 +109,29 @@ class PlanScene:
         for vid, legs in timelines(self.plan):
             state = state_at(legs, t)
             if is_uav(vid):
-                z = self.altitude if state["mode"] == "fly" else 0.08
+                z = (
+                    self.altitude
+                    if state["mode"] == "fly"
+                    else 0.3 * self.unit
+                )
             else:
-                z = 0.04
+                z = 0.15 * self.unit
             x, y = state["xy"]
             self.markers[vid].position = (x / 1000, y / 1000, z)
             states[vid] = state
         return states
 
 
-def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
+def scene_unit(scenario) -> float:
+    """The size unit of a scene, km: markers and lines scale with the map
+    (an 80th of its extent), so that a 2 km street map and a 40 km field
+    look alike."""
+    return max(scenario.extent / 1000, 0.2) / 80
+
+
+def draw_plan(
+    server, plan: Plan, *, altitude: float | None = None
+) -> PlanScene:
     """Draw ``plan`` into a viser server's scene and frame the camera.
 
     Parameters
@@ -124,59 +141,68 @@ def draw_plan(server, plan: Plan, *, altitude: float = 1.0) -> PlanScene:
     plan
         The plan.
     altitude
-        Height at which flights are drawn, km. Default 1.
+        Height at which flights are drawn, km. Default a 20th of the map's
+        extent.
     """
     scene = server.scene
     scene.set_up_direction("+z")
-    _frame(server, plan.scenario)
-    _draw_roads(scene, plan.scenario)
-    _draw_points(scene, plan)
-    _draw_stops(scene, plan)
-    _draw_routes(scene, plan, altitude)
+    u = scene_unit(plan.scenario)
+    if altitude is None:
+        altitude = 4 * u
+    box = frame_scene(server, plan.scenario)
+    _draw_roads(scene, plan.scenario, u)
+    _draw_points(scene, plan, u)
+    _draw_stops(scene, plan, u, box)
+    _draw_routes(scene, plan, altitude, u)
     markers = {}
     for vid, k, _ in _kinds(plan):
         if is_uav(vid):
             markers[vid] = scene.add_icosphere(
-                f"/vehicles/{vid}", radius=0.3, color=vehicle_rgb(vid, k)
+                f"/vehicles/{vid}", radius=1.1 * u, color=vehicle_rgb(vid, k)
             )
         else:
             markers[vid] = scene.add_box(
                 f"/vehicles/{vid}",
                 color=vehicle_rgb(vid, k),
-                dimensions=(0.6, 0.4, 0.08),
+                dimensions=(2.2 * u, 1.5 * u, 0.3 * u),
             )
         if len(markers) > 2 or getattr(plan, "legs", None) is not None:
             scene.add_label(
-                f"/vehicles/{vid}/label", vid, position=(0, 0, 0.4)
+                f"/vehicles/{vid}/label", vid, position=(0, 0, 1.6 * u)
             )
-    handles = PlanScene(plan, markers, altitude)
+    handles = PlanScene(plan, markers, altitude, u)
     handles.set_time(0.0)
     return handles
 
 
-def _frame(server, s) -> None:
-    """The ground grid under the scenario, and the camera on it."""
-    pts = s.points / 1000
-    depot = np.asarray(s.depot) / 1000
-    allxy = np.vstack([pts, depot[None]]) if len(pts) else depot[None]
+def frame_scene(server, s) -> tuple[np.ndarray, np.ndarray]:
+    """The ground grid under the whole scenario (roads included), and the
+    camera framing it from the south, above."""
+    parts = [s.points / 1000, (np.asarray(s.depot) / 1000)[None]]
+    if s.road is not None:
+        parts.append(s.road.nodes / 1000)
+    allxy = np.vstack(parts)
     lo, hi = allxy.min(axis=0), allxy.max(axis=0)
     center = (lo + hi) / 2
-    size = float(max(hi - lo)) + 4
+    size = max(float(max(hi - lo)) * 1.15, 0.2)
+    cell = 10 ** np.floor(np.log10(size / 4))  # 1 km cells on a 20 km map
     camera = server.initial_camera
     camera.look_at = (*center, 0.0)
-    camera.position = (center[0], center[1] - 0.75 * size, 0.55 * size)
+    camera.position = (center[0], center[1] - 0.8 * size, 0.6 * size)
+    camera.near = size / 1000
     camera.far = 20 * size
     server.scene.add_grid(
         "/ground",
         width=size,
         height=size,
-        cell_size=1.0,
-        section_size=5.0,
+        cell_size=float(cell),
+        section_size=float(5 * cell),
         position=(*center, 0.0),
     )
+    return center - size / 2, center + size / 2
 
 
-def _draw_roads(scene, s) -> None:
+def _draw_roads(scene, s, u: float) -> None:
     if s.road is None or not len(s.road.edges):
         return
     nodes = s.road.nodes / 1000
@@ -188,10 +214,10 @@ def _draw_roads(scene, s) -> None:
         ],
         axis=1,
     )
-    scene.add_line_segments("/roads", segs, ROAD_RGB, thickness=0.08)
+    scene.add_line_segments("/roads", segs, ROAD_RGB, thickness=0.3 * u)
 
 
-def _draw_points(scene, plan: Plan) -> None:
+def _draw_points(scene, plan: Plan, u: float) -> None:
     """The points, coloured by the vehicle that visits them, and the
     depot."""
     s = plan.scenario
@@ -203,40 +229,78 @@ def _draw_points(scene, plan: Plan) -> None:
         )
         scene.add_point_cloud(
             "/points",
-            np.c_[pts, np.full(len(pts), 0.02)],
+            np.c_[pts, np.full(len(pts), 0.1 * u)],
             colours,
-            point_size=0.25,
+            point_size=1.0 * u,
             point_shape="circle",
+            # float16 would round map coordinates (UTM: thousands of km).
+            precision="float32",
         )
     scene.add_box(
         "/depot",
         color=(20, 20, 20),
-        dimensions=(0.5, 0.5, 0.3),
-        position=(*(np.asarray(s.depot) / 1000), 0.15),
+        dimensions=(1.8 * u, 1.8 * u, 1.1 * u),
+        position=(*(np.asarray(s.depot) / 1000), 0.55 * u),
     )
-    scene.add_label("/depot/label", "depot", position=(0, 0, 0.5))
+    scene.add_label("/depot/label", "depot", position=(0, 0, 1.8 * u))
 
 
-def _draw_stops(scene, plan: Plan) -> None:
-    """Refuel stops with their coverage circles and labels."""
+def stop_times(plan) -> list[tuple[float, float] | None]:
+    """Per refuel stop of ``plan.stops``: (arrival, departure) of the
+    first UGV stand there, s, or ``None``."""
+    stands = [
+        leg
+        for vid, legs in timelines(plan)
+        if not is_uav(vid)
+        for leg in legs
+        if leg.mode == Mode.WAIT
+    ]
+    out = []
+    for stop in plan.stops:
+        here = [
+            leg
+            for leg in stands
+            if np.hypot(leg.start[0] - stop[0], leg.start[1] - stop[1]) <= 1.0
+        ]
+        out.append((here[0].t0, here[0].t1) if here else None)
+    return out
+
+
+def _draw_stops(scene, plan: Plan, u: float, box) -> None:
+    """Refuel stops with their coverage circles (the part over the framed
+    ground: on a small map a circle can be far larger than the map) and
+    labels (arrival and departure, min)."""
     uav = plan.uav if hasattr(plan, "uav") else plan.fleet.uavs[0]
     radius = uav.coverage_radius / 1000
+    times = stop_times(plan)
     for k, stop in enumerate(
         np.asarray(plan.stops).reshape(-1, 2) / 1000, start=1
     ):
         scene.add_icosphere(
-            f"/stops/{k}", radius=0.25, color=STOP_RGB, position=(*stop, 0.1)
+            f"/stops/{k}",
+            radius=0.9 * u,
+            color=STOP_RGB,
+            position=(*stop, 0.4 * u),
         )
-        scene.add_line_segments(
-            f"/stops/{k}/coverage",
-            _circle((0, 0), radius),
-            STOP_RGB,
-            thickness=0.04,
-        )
-        scene.add_label(f"/stops/{k}/label", f"stop {k}", position=(0, 0, 0.6))
+        ring = _circle((0, 0), radius)
+        inside = (
+            (ring[..., :2] + stop >= box[0]) & (ring[..., :2] + stop <= box[1])
+        ).all(axis=(1, 2))
+        if inside.any():
+            scene.add_line_segments(
+                f"/stops/{k}/coverage",
+                ring[inside],
+                STOP_RGB,
+                thickness=0.15 * u,
+            )
+        when = times[k - 1]
+        text = f"stop {k}"
+        if when is not None:
+            text += f": {when[0] / 60:.0f}-{when[1] / 60:.0f} min"
+        scene.add_label(f"/stops/{k}/label", text, position=(0, 0, 2.2 * u))
 
 
-def _draw_routes(scene, plan: Plan, altitude: float) -> None:
+def _draw_routes(scene, plan: Plan, altitude: float, u: float) -> None:
     """Each UGV's route on the ground, each UAV's flights in the air (with
     climbs and descents), in the vehicle's colour; recharge markers."""
     recharges = []
@@ -247,12 +311,12 @@ def _draw_routes(scene, plan: Plan, altitude: float) -> None:
             if drives:
                 segs = np.concatenate(
                     [
-                        _segments(np.asarray(leg.path) / 1000, 0.01)
+                        _segments(np.asarray(leg.path) / 1000, 0.05 * u)
                         for leg in drives
                     ]
                 )
                 scene.add_line_segments(
-                    f"/routes/{vid}", segs, colour, thickness=0.12
+                    f"/routes/{vid}", segs, colour, thickness=0.45 * u
                 )
             continue
         flights = [leg for leg in legs if leg.mode == Mode.FLY]
@@ -267,20 +331,20 @@ def _draw_routes(scene, plan: Plan, altitude: float) -> None:
                 f"/flights/{vid}",
                 np.concatenate(parts),
                 colour,
-                thickness=0.05,
+                thickness=0.18 * u,
             )
         recharges += [leg for leg in legs if leg.mode == Mode.RECHARGE]
     for k, leg in enumerate(recharges, start=1):
         x, y = np.asarray(leg.start) / 1000
         scene.add_icosphere(
             f"/recharges/{k}",
-            radius=0.15,
+            radius=0.55 * u,
             color=RECHARGE_RGB,
-            position=(x, y, 0.35 + 0.02 * k),
+            position=(x, y, (1.3 + 0.08 * k) * u),
         )
 
 
-def _server(port: int | None):
+def local_server(port: int | None):
     """A viser server on 127.0.0.1, its start-up banner swallowed."""
     import viser
 
@@ -295,6 +359,36 @@ def free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
         sock.bind(("127.0.0.1", 0))
         return sock.getsockname()[1]
+
+
+def legend_html(plan) -> str:
+    """The scene's colour key: each vehicle, points, stops, recharges."""
+
+    def swatch(rgb, text):
+        r, g, b = rgb
+        return (
+            f'<span style="display:inline-block;width:0.8em;height:0.8em;'
+            f'background:rgb({r},{g},{b});margin-right:0.3em"></span>{text}'
+        )
+
+    rows = []
+    for vid, k, _ in _kinds(plan):
+        name = vid.upper() if vid in ("uav", "ugv") else vid
+        what = (
+            "flights (in the air)" if is_uav(vid) else "route (on the ground)"
+        )
+        rows.append(swatch(vehicle_rgb(vid, k), f"{name} {what}"))
+    rows += [
+        swatch(BOTH_RGB, "point visited by both"),
+        swatch(STOP_RGB, "refuel stop, coverage circle"),
+        swatch(RECHARGE_RGB, "recharge"),
+        swatch(ROAD_RGB, "road"),
+    ]
+    return (
+        '<div style="font-size:0.8em;line-height:1.5">'
+        + "<br>".join(rows)
+        + "</div>"
+    )
 
 
 class PlanViewer:
@@ -312,12 +406,19 @@ class PlanViewer:
     """
 
     def __init__(
-        self, plan: Plan, *, port: int | None = None, altitude: float = 1.0
+        self,
+        plan: Plan,
+        *,
+        port: int | None = None,
+        altitude: float | None = None,
     ) -> None:
-        self.server = _server(port)
+        self.server = local_server(port)
         self.altitude = altitude
         self.slider = None
-        self.readout = self.server.gui.add_markdown("")
+        # The time control and read-out first, then the colour key: the
+        # inline notebook view shows the panel's top.
+        self.readout = self.server.gui.add_markdown("", order=1.0)
+        self.legend = self.server.gui.add_html("", order=3.0)
         self.show_plan(plan)
 
     def show_plan(self, plan: Plan) -> None:
@@ -334,7 +435,9 @@ class PlanViewer:
             max=total,
             step=total / 500,
             initial_value=0.0,
+            order=0.0,
         )
+        self.legend.content = legend_html(plan)
         self.slider.on_update(lambda _: self.set_time(self.slider.value * 60))
         self.set_time(0.0)
 
@@ -387,7 +490,7 @@ def export_html(
     *,
     frames: int = 120,
     seconds: float = 20.0,
-    altitude: float = 1.0,
+    altitude: float | None = None,
 ) -> Path:
     """Write a standalone HTML page replaying the mission in 3D.
 
@@ -395,7 +498,7 @@ def export_html(
     move along their timelines in ``seconds`` of playback, in ``frames``
     steps. No network is needed to open it.
     """
-    server = _server(None)
+    server = local_server(None)
     try:
         handles = draw_plan(server, plan, altitude=altitude)
         serializer = server.get_scene_serializer()
