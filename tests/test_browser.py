@@ -8,7 +8,8 @@ import pytest
 
 from uavugv import plan
 from uavugv.experiments.generate import free_scenario
-from uavugv.views.scene3d import UAV_RGB, UGV_RGB, export_html
+from uavugv.views.scene3d import export_html
+from uavugv.views.scene_key import UAV_RGB, UGV_RGB
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 

@@ -31,39 +31,19 @@ from ..model.files import write_text
 from ..model.legs import Mode
 from ..model.mission import Plan
 from .playback import is_uav, state_at, timelines
-
-UAV_RGB = (31, 119, 180)
-UGV_RGB = (255, 127, 14)
-BOTH_RGB = (148, 103, 189)
-STOP_RGB = (214, 39, 40)
-ROAD_RGB = (160, 160, 160)
-RECHARGE_RGB = (44, 160, 44)
-POINT_RGB = (90, 90, 90)
-#: Fleet plans: one colour per vehicle, in id order (UAVs blue to purple,
-#: UGVs orange to brown), the first ones those of a one-UAV plan.
-UAV_FLEET_RGB = (
-    (31, 119, 180),
-    (23, 190, 207),
-    (148, 103, 189),
-    (227, 119, 194),
-    (188, 189, 34),
+from .scene_key import (
+    BOTH_RGB,
+    POINT_RGB,
+    RECHARGE_RGB,
+    ROAD_RGB,
+    STOP_RGB,
+    UAV_RGB,
+    UGV_RGB,
+    kinds,
+    legend_html,
+    stop_times,
+    vehicle_rgb,
 )
-UGV_FLEET_RGB = ((255, 127, 14), (140, 86, 75), (127, 127, 127))
-
-
-def vehicle_rgb(vid: str, k: int) -> tuple[int, int, int]:
-    """The colour of vehicle ``vid``, the ``k``-th of its kind."""
-    palette = UAV_FLEET_RGB if is_uav(vid) else UGV_FLEET_RGB
-    return palette[k % len(palette)]
-
-
-def _kinds(plan):
-    """(vid, k-th of its kind, legs) of every vehicle."""
-    seen = {True: 0, False: 0}
-    for vid, legs in timelines(plan):
-        kind = is_uav(vid)
-        yield vid, seen[kind], legs
-        seen[kind] += 1
 
 
 def _segments(path_km: np.ndarray, z: float) -> np.ndarray:
@@ -155,7 +135,7 @@ def draw_plan(
     _draw_stops(scene, plan, u, box)
     _draw_routes(scene, plan, altitude, u)
     markers = {}
-    for vid, k, _ in _kinds(plan):
+    for vid, k, _ in kinds(plan):
         if is_uav(vid):
             markers[vid] = scene.add_icosphere(
                 f"/vehicles/{vid}", radius=1.1 * u, color=vehicle_rgb(vid, k)
@@ -245,27 +225,6 @@ def _draw_points(scene, plan: Plan, u: float) -> None:
     scene.add_label("/depot/label", "depot", position=(0, 0, 1.8 * u))
 
 
-def stop_times(plan) -> list[tuple[float, float] | None]:
-    """Per refuel stop of ``plan.stops``: (arrival, departure) of the
-    first UGV stand there, s, or ``None``."""
-    stands = [
-        leg
-        for vid, legs in timelines(plan)
-        if not is_uav(vid)
-        for leg in legs
-        if leg.mode == Mode.WAIT
-    ]
-    out = []
-    for stop in plan.stops:
-        here = [
-            leg
-            for leg in stands
-            if np.hypot(leg.start[0] - stop[0], leg.start[1] - stop[1]) <= 1.0
-        ]
-        out.append((here[0].t0, here[0].t1) if here else None)
-    return out
-
-
 def _draw_stops(scene, plan: Plan, u: float, box) -> None:
     """Refuel stops with their coverage circles (the part over the framed
     ground: on a small map a circle can be far larger than the map) and
@@ -304,7 +263,7 @@ def _draw_routes(scene, plan: Plan, altitude: float, u: float) -> None:
     """Each UGV's route on the ground, each UAV's flights in the air (with
     climbs and descents), in the vehicle's colour; recharge markers."""
     recharges = []
-    for vid, k, legs in _kinds(plan):
+    for vid, k, legs in kinds(plan):
         colour = vehicle_rgb(vid, k)
         if not is_uav(vid):
             drives = [leg for leg in legs if leg.mode == Mode.DRIVE]
@@ -359,36 +318,6 @@ def free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
         sock.bind(("127.0.0.1", 0))
         return sock.getsockname()[1]
-
-
-def legend_html(plan) -> str:
-    """The scene's colour key: each vehicle, points, stops, recharges."""
-
-    def swatch(rgb, text):
-        r, g, b = rgb
-        return (
-            f'<span style="display:inline-block;width:0.8em;height:0.8em;'
-            f'background:rgb({r},{g},{b});margin-right:0.3em"></span>{text}'
-        )
-
-    rows = []
-    for vid, k, _ in _kinds(plan):
-        name = vid.upper() if vid in ("uav", "ugv") else vid
-        what = (
-            "flights (in the air)" if is_uav(vid) else "route (on the ground)"
-        )
-        rows.append(swatch(vehicle_rgb(vid, k), f"{name} {what}"))
-    rows += [
-        swatch(BOTH_RGB, "point visited by both"),
-        swatch(STOP_RGB, "refuel stop, coverage circle"),
-        swatch(RECHARGE_RGB, "recharge"),
-        swatch(ROAD_RGB, "road"),
-    ]
-    return (
-        '<div style="font-size:0.8em;line-height:1.5">'
-        + "<br>".join(rows)
-        + "</div>"
-    )
 
 
 class PlanViewer:
