@@ -195,3 +195,56 @@ def test_plan_a_fleet_and_verify_it(tmp_path):
     assert json.loads(out.read_text())["format"] == "uavugv-plan/2"
     v = run("verify", str(out))
     assert v.returncode == 0 and "valid" in v.stdout
+
+
+def test_an_empty_scenario_plans_without_a_traceback(tmp_path):
+    """No targets: a trivial plan, the table and exit 0 (it divided by
+    zero once)."""
+    path = tmp_path / "empty.json"
+    path.write_text(json.dumps({"depot": [0, 0], "targets": []}))
+    for method in ("best", "paper-cp", "ugv-only"):
+        r = run(
+            "plan",
+            str(path),
+            "--method",
+            method,
+            "--out",
+            str(tmp_path / "p.json"),
+        )
+        assert r.returncode == 0, r.stderr
+        assert "Traceback" not in r.stderr
+        assert "0.0" in r.stdout
+    assert run("verify", str(tmp_path / "p.json")).returncode == 0
+
+
+def test_progress_on_a_terminal_only(tmp_path):
+    """On a terminal, a live line with the elapsed time against the budget
+    and the best mission so far; in a pipe, nothing."""
+    import os
+    import pty
+
+    main_fd, child_fd = pty.openpty()
+    try:
+        r = subprocess.run(
+            [sys.executable, "-m", "uavugv", "plan", "small", "--seed", "2",
+             "--time-limit", "15"],
+            stdout=subprocess.PIPE, stderr=child_fd, text=True, timeout=600,
+        )  # fmt: skip
+        os.close(child_fd)
+        seen = b""
+        while True:
+            try:
+                chunk = os.read(main_fd, 65536)
+            except OSError:
+                break
+            if not chunk:
+                break
+            seen += chunk
+    finally:
+        os.close(main_fd)
+    assert r.returncode == 0
+    text = seen.decode(errors="replace")
+    assert "planning:" in text and "of 15 s" in text
+    assert "best so far" in text and " min (" in text
+    piped = run("plan", "small", "--seed", "2", "--time-limit", "15")
+    assert "planning:" not in piped.stderr

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
@@ -73,3 +74,39 @@ def test_a_bad_geojson_map_is_one_line(tmp_path):
     r = run("plan", str(path))
     assert r.returncode == 2
     assert "the map has no roads" in r.stderr
+
+
+def test_plan_progress_line_follows_the_best_plan():
+    from uavugv.cli_files import PlanProgress
+
+    class Terminal:
+        def __init__(self):
+            self.text = ""
+
+        def isatty(self):
+            return True
+
+        def write(self, s):
+            self.text += s
+
+        def flush(self):
+            pass
+
+    screen = Terminal()
+    import time
+
+    with PlanProgress(120.0, stream=screen, every=0.02) as shown:
+        time.sleep(0.1)
+        shown.found("paper-cp", 600.0)
+        shown.found("leapfrog", 540.0)
+        shown.found("ugv-only", 900.0)  # not better: the line keeps 9.0 min
+        time.sleep(0.1)
+    assert "no plan yet" in screen.text
+    assert "best so far 9.0 min (leapfrog)" in screen.text
+    assert "of 120 s" in screen.text
+    assert screen.text.endswith("\r\x1b[2K")  # the line is cleared
+    with open(os.devnull, "w") as pipe:
+        quiet = PlanProgress(120.0, stream=pipe)
+        with quiet:
+            quiet.found("best", 1.0)
+    assert not quiet.tty

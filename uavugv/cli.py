@@ -12,6 +12,7 @@ from itertools import product
 from pathlib import Path
 
 from .cli_files import (
+    PlanProgress,
     add_from_osm,
     read_scenario_noted,
     write_geojson,
@@ -145,16 +146,18 @@ def cmd_plan(args) -> int:
             "read from a map (GeoJSON or uavugv from-osm)"
         )
     options = _options(args)
-    result = plan(
-        scenario,
-        args.method,
-        uav=uav,
-        ugv=ugv,
-        options=options,
-        uavs=args.uavs,
-        ugvs=args.ugvs,
-        chargers=args.chargers,
-    )
+    with PlanProgress(options.time_limit) as shown:
+        result = plan(
+            scenario,
+            args.method,
+            uav=uav,
+            ugv=ugv,
+            options=options,
+            uavs=args.uavs,
+            ugvs=args.ugvs,
+            chargers=args.chargers,
+            progress=shown.found,
+        )
     report = verify(result)
     baseline = (
         result

@@ -124,3 +124,56 @@ def write_views(result, html: str | None, png: str | None) -> None:
 
         export_html(result, html)
         print(f"3D view written to {html}")
+
+
+class PlanProgress:
+    """A live line on a terminal while a plan is made: elapsed time
+    against the budget and the best mission found so far.
+
+    Use as a context manager; pass :meth:`found` as ``plan(progress=...)``.
+    Writes nothing when ``stream`` is no terminal (logs, pipes).
+    """
+
+    def __init__(self, budget: float, stream=None, every: float = 0.5):
+        import sys
+        import threading
+
+        self.stream = stream or sys.stderr
+        self.budget, self.every = budget, every
+        self.tty = getattr(self.stream, "isatty", lambda: False)()
+        self.best: tuple[float, str] | None = None
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def found(self, method: str, mission_time: float) -> None:
+        if self.best is None or mission_time < self.best[0]:
+            self.best = (mission_time, method)
+
+    def line(self, elapsed: float) -> str:
+        best = (
+            "no plan yet"
+            if self.best is None
+            else f"best so far {self.best[0] / 60:.1f} min ({self.best[1]})"
+        )
+        return f"planning: {elapsed:.0f} s of {self.budget:.0f} s, {best}"
+
+    def _run(self) -> None:
+        import time
+
+        start = time.perf_counter()
+        while not self._stop.wait(self.every):
+            text = self.line(time.perf_counter() - start)
+            self.stream.write("\r\x1b[2K" + text)
+            self.stream.flush()
+
+    def __enter__(self) -> PlanProgress:
+        if self.tty:
+            self._thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self.tty:
+            self._stop.set()
+            self._thread.join()
+            self.stream.write("\r\x1b[2K")
+            self.stream.flush()

@@ -60,6 +60,7 @@ def plan(
     ugvs: int = 1,
     chargers: int = 1,
     fleet: Fleet | None = None,
+    progress=None,
     **overrides,
 ) -> Plan | FleetPlan:
     """Plan a mission.
@@ -84,6 +85,10 @@ def plan(
     fleet
         A :class:`~uavugv.model.fleet.Fleet` instead (different UAVs, say);
         it overrides ``uav``, ``ugv``, ``uavs``, ``ugvs``, ``chargers``.
+    progress
+        Called as ``progress(method, mission_time)`` (s) each time a
+        candidate plan is found (``best`` weighs several), for progress
+        displays. Default none.
 
     Returns
     -------
@@ -107,7 +112,10 @@ def plan(
     options = (options or PlannerOptions()).with_overrides(**overrides)
     fleet = fleet or Fleet.of(uavs, ugvs, chargers, uav, ugv)
     if not fleet.is_single:
-        return _fleet(scenario, fleet, method, options)
+        result = _fleet(scenario, fleet, method, options)
+        if progress:
+            progress(method, result.mission_time)
+        return result
     uav, ugv = fleet.uavs[0], fleet.ugvs[0]
     start = time.perf_counter()
     # Tours are shared within one plan (best asks for some twice), not
@@ -118,9 +126,11 @@ def plan(
     if method == "ugv-only":
         result = ugv_only(ground, uav, ugv, options, budget)
     elif method == "best":
-        result = _best(ground, uav, ugv, options, budget)
+        result = _best(ground, uav, ugv, options, budget, progress)
     else:
         result = paper(ground, uav, ugv, options, budget, method)
+    if progress and method != "best":
+        progress(method, result.mission_time)
     bound = mission_lower_bound(scenario, uav, ugv)
     gap = (
         1 - bound.bound / result.mission_time
@@ -149,10 +159,23 @@ def _fleet(scenario, fleet, method, options) -> FleetPlan:
     return result.replace(info=info)
 
 
-def _best(ground, uav, ugv, options, budget) -> Plan:
+class _Candidates(list):
+    """The candidates so far, reported to ``progress`` as they come."""
+
+    def __init__(self, progress) -> None:
+        super().__init__()
+        self.progress = progress
+
+    def append(self, p) -> None:
+        super().append(p)
+        if self.progress:
+            self.progress(p.method, p.mission_time)
+
+
+def _best(ground, uav, ugv, options, budget, progress=None) -> Plan:
     """The shortest of ugv-only, paper-cp, leapfrog and the meet-anywhere
     search (ties: energy)."""
-    candidates = []
+    candidates = _Candidates(progress)
     # Off-road points: the UGV alone cannot serve this scenario.
     with contextlib.suppress(InfeasibleError):
         candidates.append(ugv_only(ground, uav, ugv, options, budget))
