@@ -146,3 +146,138 @@ def test_the_3d_view_frames_every_point(tmp_path, where):
     dx, dy = screen[-1].round().astype(int)
     around = image[max(dy - 40, 0) : dy + 40, max(dx - 40, 0) : dx + 40]
     assert pixels_near(around, (20, 20, 20), tol=40) > 3, "no depot there"
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+@pytest.mark.skipif(
+    CHROMIUM is None and not os.environ.get("CI"),
+    reason="no chromium here (.ci/run installs it)",
+)
+def test_sliders_notebook_in_jupyterlab(tmp_path):
+    """As a new user: JupyterLab on 127.0.0.1, the sliders notebook run
+    from the Run menu, the capacity slider dragged with the mouse. The map
+    stays, the stops change, the figure and the metrics follow."""
+    assert CHROMIUM, "chromium is missing: .ci/run should have installed it"
+    playwright = pytest.importorskip("playwright.sync_api")
+    import secrets
+    import socket
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    root = tmp_path / "lab"
+    root.mkdir()
+    notebook = Path(__file__).parents[1] / "notebooks" / "07_sliders.ipynb"
+    (root / notebook.name).write_bytes(notebook.read_bytes())
+    port, token = _free_port(), secrets.token_hex(8)
+    env = dict(os.environ)
+    for name in ("CONFIG", "DATA", "RUNTIME"):
+        env[f"JUPYTER_{name}_DIR"] = str(tmp_path / name.lower())
+    lab = subprocess.Popen(
+        [sys.executable, "-m", "jupyterlab", "--no-browser", "--allow-root",
+         "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}",
+         f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={root}",
+         "--LabApp.news_url=",
+         "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env,
+    )  # fmt: skip
+    try:
+        for _ in range(120):
+            try:
+                socket.create_connection(("127.0.0.1", port), 1).close()
+                break
+            except OSError:
+                time.sleep(0.5)
+        with playwright.sync_playwright() as pw:
+            browser = pw.chromium.launch(
+                executable_path=CHROMIUM,
+                args=["--no-sandbox", "--disable-background-networking",
+                      "--disable-sync", "--disable-component-update",
+                      "--no-first-run"],
+            )  # fmt: skip
+            try:
+                page = browser.new_page(
+                    viewport={"width": 1400, "height": 1000}
+                )
+                page.goto(
+                    f"http://127.0.0.1:{port}/lab/tree/{notebook.name}"
+                    f"?token={token}"
+                )
+                page.wait_for_selector(".jp-Notebook", timeout=90_000)
+                page.wait_for_timeout(2000)
+                page.get_by_role("menuitem", name="Run", exact=True).click()
+                page.get_by_text("Run All Cells", exact=True).click()
+                page.wait_for_selector(".widget-slider", timeout=120_000)
+                # Wait for the last cell (the 3D view) to be done.
+                page.wait_for_function(
+                    "() => document.querySelectorAll("
+                    "'.jp-InputPrompt').length > 0 && ![...document"
+                    ".querySelectorAll('.jp-InputPrompt')].some(e => "
+                    "e.textContent.includes('*'))",
+                    timeout=180_000,
+                )
+                before = _widget_state(page)
+                page.screenshot(path=str(tmp_path / "sliders-before.png"))
+                handle = page.locator(".widget-slider .noUi-handle").first
+                box = handle.bounding_box()
+                page.mouse.move(box["x"] + box["width"] / 2, box["y"] + 5)
+                page.mouse.down()
+                page.mouse.move(
+                    box["x"] + box["width"] / 2 + 90, box["y"] + 5, steps=10
+                )
+                page.mouse.up()
+                page.wait_for_function(
+                    "(old) => { const t = [...document.querySelectorAll("
+                    "'.widget-html-content')].map(e => e.innerText)"
+                    ".join('|'); return t !== old && !t.includes("
+                    "'re-planning'); }",
+                    arg=before["text"],
+                    timeout=120_000,
+                )
+                page.wait_for_timeout(1500)
+                after = _widget_state(page)
+                page.screenshot(path=str(tmp_path / "sliders-after.png"))
+            finally:
+                browser.close()
+    finally:
+        lab.terminate()
+        lab.wait(20)
+    assert after["capacity"] > before["capacity"] + 50
+    assert after["map"] == before["map"], "the map changed with capacity"
+    assert after["stops"] != before["stops"] or (
+        after["flights"] != before["flights"]
+    )
+    assert after["mission"] != before["mission"]
+    assert after["figure"] != before["figure"], "the figure did not follow"
+
+
+def _widget_state(page) -> dict:
+    """The sliders widget as the page shows it."""
+    import re
+
+    texts = page.locator(".widget-html-content").all_inner_texts()
+    text = "|".join(texts)
+    capacity = page.locator(".widget-slider .widget-readout").first
+    figure = page.locator(".widget-output img").first.get_attribute("src")
+
+    def number(label):
+        found = re.search(rf"{label}\s+([\d.]+)", text)
+        return None if found is None else float(found.group(1))
+
+    return {
+        "text": text,
+        "capacity": float(capacity.inner_text()),
+        "map": re.search(r"map ([\d.]+) km", text).group(1),
+        "stops": number("refuel stops"),
+        "flights": number("UAV flights"),
+        "mission": number("mission"),
+        "figure": figure,
+    }
