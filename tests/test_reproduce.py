@@ -166,3 +166,150 @@ def test_fleets_get_their_own_files_and_table(tmp_path):
         figures=False,
     )
     assert again[0]["mission_time_min"] == rows[1]["mission_time_min"]
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+class _Cluster:
+    """``dask scheduler`` and ``dask worker`` processes on 127.0.0.1,
+    started from ``where`` (not the project), as on any cluster."""
+
+    def __init__(self, where, workers: int = 2) -> None:
+        import subprocess
+        import sys
+        import time
+        from pathlib import Path
+
+        dask = str(Path(sys.executable).parent / "dask")
+        self.port = _free_port()
+        self.address = f"tcp://127.0.0.1:{self.port}"
+        quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+        self.scheduler = subprocess.Popen(
+            [dask, "scheduler", "--host", "127.0.0.1", "--port",
+             str(self.port), "--no-dashboard"],
+            cwd=where, start_new_session=True, **quiet,
+        )  # fmt: skip
+        time.sleep(2)
+        self.workers = [
+            subprocess.Popen(
+                [
+                    dask,
+                    "worker",
+                    self.address,
+                    "--nworkers",
+                    "1",
+                    "--nthreads",
+                    "1",
+                    "--no-dashboard",
+                ],
+                cwd=where,
+                start_new_session=True,
+                **quiet,
+            )
+            for _ in range(workers)
+        ]
+        from distributed import Client
+
+        with Client(self.address, timeout=30) as client:
+            client.wait_for_workers(workers, timeout=60)
+
+    def kill(self, process) -> None:
+        import os
+        import signal
+
+        os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+
+    def close(self) -> None:
+        for p in [*self.workers, self.scheduler]:
+            if p.poll() is None:
+                self.kill(p)
+
+
+CLUSTER = {
+    "suites": ("free",),
+    "scales": ("small",),
+    "count": 2,
+    "methods": ("ugv-only", "paper-greedy"),
+    "time_limit": 30,
+    "progress": False,
+    "figures": False,
+}
+
+
+def test_a_real_cluster_started_elsewhere_gives_the_local_plans(tmp_path):
+    """Workers in another directory, sharing nothing with the client: the
+    plans come back to the client, the same files as a local run."""
+    pytest.importorskip("distributed")
+    import json
+
+    from helpers import without_timings
+
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    scenarios = tmp_path / "scenarios"
+    cluster = _Cluster(elsewhere)
+    try:
+        remote = reproduce(
+            executor=cluster.address,
+            out=tmp_path / "remote",
+            scenarios=scenarios,
+            **CLUSTER,
+        )
+    finally:
+        cluster.close()
+    local = reproduce(
+        jobs=1, out=tmp_path / "local", scenarios=scenarios, **CLUSTER
+    )
+    assert not list(elsewhere.rglob("*.json")), "a worker wrote a file"
+    assert [r["reason"] for r in remote] == [r["reason"] for r in local]
+    for r in local:
+        if not r["plan"]:
+            continue
+        a = json.loads((tmp_path / "remote" / r["plan"]).read_text())
+        b = json.loads((tmp_path / "local" / r["plan"]).read_text())
+        assert without_timings(a) == without_timings(b), r["plan"]
+
+
+def test_a_worker_killed_mid_run_loses_no_plan(tmp_path):
+    """One of two workers is killed once the first plan is back: its tasks
+    go to the other, and every plan is written."""
+    pytest.importorskip("distributed")
+    import threading
+    import time
+
+    cluster = _Cluster(tmp_path)
+    out = tmp_path / "run"
+    done = {}
+    settings = {**CLUSTER, "count": 3, "methods": ("paper-greedy", "paper-cp")}
+
+    def run():
+        done["rows"] = reproduce(
+            executor=cluster.address,
+            out=out,
+            scenarios=tmp_path / "scenarios",
+            **settings,
+        )
+
+    thread = threading.Thread(target=run)
+    try:
+        thread.start()
+        deadline = time.time() + 300
+        while not list(out.rglob("*.json")) and time.time() < deadline:
+            time.sleep(0.2)
+        cluster.kill(cluster.workers[0])
+        thread.join(timeout=600)
+    finally:
+        cluster.close()
+    rows = done["rows"]
+    assert len(rows) == 6
+    assert all(r["feasible"] and r["valid"] for r in rows), [
+        r["reason"] for r in rows
+    ]
+    assert all((out / r["plan"]).exists() for r in rows)

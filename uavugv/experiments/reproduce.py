@@ -1,11 +1,17 @@
 """Reproduce the paper's experiments: plan every suite with every method.
 
-:func:`reproduce` builds one task per (scenario, method, recharge model),
-runs them on any ``concurrent.futures`` executor (local processes by
-default; ``tcp://HOST:PORT`` for a Dask distributed scheduler), writes each
-plan as it arrives, and skips plans already written, so that an interrupted
-run resumes. Then it writes ``results.csv``, the paper's tables in Markdown
-and the figures.
+:func:`reproduce` builds one task per (scenario, method, recharge model,
+fleet) and runs them on any ``concurrent.futures`` executor (local
+processes by default; ``tcp://HOST:PORT`` for a Dask distributed
+scheduler). A task carries what it needs (the scenario itself, the
+vehicles, the method, the budget; :func:`work_of`) and its worker returns
+the plan, or the refusal, to the client (:func:`run_task`): workers need
+the package installed and nothing else, no shared disk or working
+directory. The client alone writes files, atomically, as results arrive,
+and skips plans already written, so that an interrupted run resumes. A
+task that keeps failing is reported with its reason in the results and
+the run goes on. Then it writes ``results.csv``, the paper's tables in
+Markdown and the figures.
 """
 
 from __future__ import annotations
@@ -19,6 +25,7 @@ from pathlib import Path
 
 from ..errors import InfeasibleError, InputError
 from ..model.files import read_json, write_json, write_text
+from ..model.io import scenario_from_dict, scenario_to_dict
 from ..model.mission import load_plan
 from ..model.vehicles import UAV, RechargeModel
 from ..planners.api import METHODS, plan
@@ -117,31 +124,67 @@ def _row(task: dict, p=None, reason: str = "") -> dict:
     return row
 
 
-def run_task(task: dict) -> dict:
-    """Plan one task and write its plan file (runs in a worker)."""
-    scenario = load(task["scenario_path"])
-    uav = UAV(recharge=RechargeModel(task["recharge"]))
+def work_of(task: dict) -> dict:
+    """What a worker needs of a task: the scenario itself (not its path),
+    the vehicles, the method and the budget, and the labels of its row.
+    Nothing in it names a file, so any worker on any machine can run it."""
+    keep = ("suite", "scale", "scenario", "method", "recharge", "fleet")
+    work = {k: task[k] for k in keep if k in task}
+    work["scenario_data"] = scenario_to_dict(load(task["scenario_path"]))
+    work["vehicles"] = tuple(task.get("vehicles", (1, 1, 1)))
+    work["time_limit"] = task["time_limit"]
+    work["plan_rel"] = task["plan_rel"]
+    return work
+
+
+def run_task(work: dict) -> dict:
+    """Plan one task (runs in a worker; writes nothing).
+
+    Returns
+    -------
+    dict
+        ``row`` (the results row), and ``plan`` (the plan file's contents)
+        or ``refused`` (why no plan: ``{"reason", "compute_s"}``).
+    """
+    if "scenario_data" not in work:  # a task of build_tasks, run here
+        work = work_of(work)
+    scenario = scenario_from_dict(work["scenario_data"])
+    uav = UAV(recharge=RechargeModel(work["recharge"]))
     start = time.perf_counter()
-    k, m, c = task.get("vehicles", (1, 1, 1))
+    k, m, c = work["vehicles"]
     try:
         p = plan(
             scenario,
-            task["method"],
+            work["method"],
             uav=uav,
-            time_limit=task["time_limit"],
+            time_limit=work["time_limit"],
             uavs=k,
             ugvs=m,
             chargers=c,
         )
     except InfeasibleError as exc:
-        task = {**task, "compute_s": round(time.perf_counter() - start, 3)}
-        write_json(
-            task["refused_path"],
-            {"reason": str(exc), "compute_s": task["compute_s"]},
-        )
-        return _row(task, reason=str(exc))
-    p.save(task["plan_path"])
-    return _row(task, p)
+        seconds = round(time.perf_counter() - start, 3)
+        refused = {"reason": str(exc), "compute_s": seconds}
+        row = _row({**work, "compute_s": seconds}, reason=str(exc))
+        return {"row": row, "refused": refused}
+    return {"row": _row(work, p), "plan": p.to_dict()}
+
+
+def keep_result(task: dict, result: dict) -> dict:
+    """Write a worker's result where the task says (on the client, file
+    by file, atomically) and return its row."""
+    if "plan" in result:
+        write_json(task["plan_path"], result["plan"])
+    else:
+        write_json(task["refused_path"], result["refused"])
+    return result["row"]
+
+
+def _failed_row(task: dict, exc: BaseException) -> dict:
+    """The row of a task that kept failing (a crash, not a refusal): its
+    reason is in the results and the run goes on."""
+    reason = f"failed: {type(exc).__name__}: {exc}".replace("\n", " ")
+    return _row(task, reason=reason[:300])
 
 
 def _done_row(task: dict) -> dict | None:
@@ -217,7 +260,9 @@ def _executor(executor, jobs: int):
             raise InputError(
                 f"cannot reach the Dask scheduler at {executor}: {exc}"
             ) from None
-        return client.get_executor(), client
+        # A task that raises is tried twice more; one whose worker dies is
+        # moved to another by the scheduler (distributed's allowed-failures).
+        return client.get_executor(retries=2, pure=False), client
     if jobs > 1:
         return ProcessPoolExecutor(max_workers=jobs), True
     return None, False
@@ -372,13 +417,21 @@ def reproduce(
     try:
         if pool is None:
             for k in todo:
-                rows[k] = run_task(tasks[k])
+                rows[k] = keep_result(tasks[k], run_task(work_of(tasks[k])))
                 if progress:
                     bar.advance()
         else:
-            futures = {pool.submit(run_task, tasks[k]): k for k in todo}
+            futures = {
+                pool.submit(run_task, work_of(tasks[k])): k for k in todo
+            }
             for future in as_completed(futures):
-                rows[futures[future]] = future.result()
+                k = futures[future]
+                try:
+                    rows[k] = keep_result(tasks[k], future.result())
+                except Exception as exc:
+                    # Kept failing (on Dask, after its retries): reported
+                    # in the results, and the run goes on.
+                    rows[k] = _failed_row(tasks[k], exc)
                 if progress:
                     bar.advance()
     finally:
