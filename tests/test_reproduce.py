@@ -4,7 +4,7 @@ import csv
 
 import pytest
 
-import uavugv.experiments.reproduce as rep
+import uavugv.experiments.runner as runner
 from uavugv.cli import main
 from uavugv.experiments.reproduce import COLUMNS, read_results, reproduce
 
@@ -59,10 +59,10 @@ def test_rerun_skips_written_plans(first_run, monkeypatch):
     """A second run plans nothing and gives the same rows."""
     out, rows = first_run
 
-    def boom(task):
-        raise AssertionError(f"re-planned {task['plan_path']}")
+    def boom(work):
+        raise AssertionError(f"re-planned {work['plan_rel']}")
 
-    monkeypatch.setattr(rep, "run_task", boom)
+    monkeypatch.setattr(runner, "run_task", boom)
     again = reproduce(out=out, scenarios=out / "scenarios", jobs=1, **SMALL)
     assert [r["mission_time_min"] for r in again] == [
         r["mission_time_min"] for r in rows
