@@ -138,3 +138,31 @@ def test_fleet_fuel_has_a_curve_per_uav(fleet_plan):
     labels = {line.get_label() for line in ax.get_lines()}
     assert {"uav1", "uav2", "uav3"} <= labels
     plt.close(fig)
+
+
+def test_sweep_figure_has_median_lines_per_method():
+    from uavugv.views.plotting.plot_sweep import plot_sweep
+
+    rows = [
+        {
+            "method": m,
+            "capacity_kj": c,
+            "feasible": True,
+            "valid": True,
+            "mission_time_min": t + c / 10,
+            "energy_mj": 10.0,
+        }
+        for m in ("paper-cp", "best")
+        for c in (200.0, 300.0)
+        for t in (1.0, 2.0, 3.0)
+    ]
+    fig, axes = plt.subplots(1, 2)
+    plot_sweep(rows, "capacity_kj", axes=axes)
+    labels = [line.get_label() for line in axes[0].get_lines()]
+    assert labels == ["paper-cp", "best"] or set(labels) == {
+        "paper-cp",
+        "best",
+    }
+    ys = axes[0].get_lines()[0].get_ydata()
+    assert list(ys) == [22.0, 32.0]  # medians
+    plt.close(fig)

@@ -32,6 +32,7 @@ ALLOWED = {
     "views": {"errors", "model", "planners", "experiments"},
     "cli": {
         "cli_files",
+        "cli_runs",
         "errors",
         "model",
         "solvers",
@@ -41,6 +42,7 @@ ALLOWED = {
         "views",
     },
     "cli_files": {"errors", "model", "experiments", "views"},
+    "cli_runs": {"errors", "model", "experiments"},
     "__init__": {
         "errors",
         "model",
@@ -52,7 +54,7 @@ ALLOWED = {
 }
 #: Layers that may import views (which load matplotlib, viser,
 #: ipywidgets) only inside functions, never at import time.
-LAZY_VIEWS = {"experiments", "cli", "cli_files"}
+LAZY_VIEWS = {"experiments", "cli", "cli_files", "cli_runs"}
 
 
 def _modules():

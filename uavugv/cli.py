@@ -18,6 +18,7 @@ from .cli_files import (
     write_geojson,
     write_views,
 )
+from .cli_runs import add_sweep
 from .errors import InfeasibleError, InputError
 from .experiments.generate import (
     FREE_PRESETS,
@@ -457,6 +458,7 @@ def build_parser() -> argparse.ArgumentParser:
     _time_limit(d, 120.0, "planning budget per method, s (default 120)")
     d.set_defaults(run=cmd_demo)
     _reproduce_parser(sub)
+    add_sweep(sub, METHODS, _positive)
     w = sub.add_parser(
         "suites",
         help="write the generated benchmark "
