@@ -11,13 +11,10 @@ import numpy as np
 
 from uavugv import RoadNetwork, Scenario, verify
 
-#: The paper authors' own scenarios: where UAVUGV_PEER_SCENARIOS points, or
-#: ``shared/peer-scenarios`` beside the checkout. Tests that read them skip
-#: when they are absent.
-PEER = Path(
-    os.environ.get("UAVUGV_PEER_SCENARIOS")
-    or Path(__file__).resolve().parents[2] / "shared" / "peer-scenarios"
-)
+#: The paper authors' own scenarios: where UAVUGV_PEER_SCENARIOS points
+#: (.ci/run sets it where they are). Tests that read them skip when it is
+#: not set or they are absent.
+PEER = Path(os.environ.get("UAVUGV_PEER_SCENARIOS") or "/nonexistent")
 #: Fields of a plan file that hold wall times, which vary between runs.
 TIMINGS = frozenset({"seconds", "compute_time"})
 

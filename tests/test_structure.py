@@ -31,6 +31,7 @@ ALLOWED = {
     },
     "views": {"errors", "model", "planners", "experiments"},
     "cli": {
+        "cli_args",
         "cli_files",
         "cli_runs",
         "errors",
@@ -43,6 +44,7 @@ ALLOWED = {
     },
     "cli_files": {"errors", "model", "experiments", "views"},
     "cli_runs": {"errors", "model", "experiments"},
+    "cli_args": set(),
     "__init__": {
         "errors",
         "model",

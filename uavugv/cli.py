@@ -11,6 +11,7 @@ import sys
 from itertools import product
 from pathlib import Path
 
+from .cli_args import fleet_args, positive, time_limit
 from .cli_files import (
     PlanProgress,
     add_from_osm,
@@ -42,39 +43,24 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"uavugv: error: {message} (see uavugv -h)\n")
 
 
-def _positive(kind):
-    def parse(text):
-        try:
-            value = kind(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(
-                f"{text!r} is not a number"
-            ) from None
-        if not value > 0:
-            raise argparse.ArgumentTypeError(f"must be positive, got {text}")
-        return value
-
-    return parse
-
-
 def _vehicle_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--capacity",
-        type=_positive(float),
+        type=positive(float),
         default=287.7,
         metavar="KJ",
         help="UAV battery, kJ (default 287.7)",
     )
     p.add_argument(
         "--uav-speed",
-        type=_positive(float),
+        type=positive(float),
         default=10.0584,
         metavar="M/S",
         help="UAV speed (default 10.0584)",
     )
     p.add_argument(
         "--ugv-speed",
-        type=_positive(float),
+        type=positive(float),
         default=4.572,
         metavar="M/S",
         help="UGV speed (default 4.572)",
@@ -92,24 +78,6 @@ def _vehicle_args(p: argparse.ArgumentParser) -> None:
         metavar="FRACTION",
         help="fraction of the battery never used (default 0)",
     )
-
-
-def _fleet_args(p: argparse.ArgumentParser, many: bool = False) -> None:
-    """--uavs, --ugvs, --chargers: one number each, or (``many``) lists
-    whose every combination is planned."""
-    for flag, meta, what in (
-        ("--uavs", "K", "number of UAVs"),
-        ("--ugvs", "M", "number of UGVs"),
-        ("--chargers", "C", "UAVs that recharge on one UGV at once"),
-    ):
-        p.add_argument(
-            flag,
-            type=_positive(int),
-            nargs="+" if many else None,
-            default=[1] if many else 1,
-            metavar=meta,
-            help=f"{what} (default 1{'; several: each' if many else ''})",
-        )
 
 
 def _vehicles(args) -> tuple[UAV, UGV]:
@@ -234,7 +202,12 @@ def cmd_suites(args) -> int:
 
 
 def cmd_reproduce(args) -> int:
+    import os
+
     import matplotlib
+
+    if args.peer_scenarios:
+        os.environ["UAVUGV_PEER_SCENARIOS"] = args.peer_scenarios
 
     matplotlib.use("Agg")
     from .experiments.reproduce import default_suites, reproduce
@@ -293,16 +266,6 @@ def _road(p, help) -> None:
     p.add_argument("--road", choices=("A", "B"), help=help)
 
 
-def _time_limit(p, default: float | None, help: str) -> None:
-    p.add_argument(
-        "--time-limit",
-        type=_positive(float),
-        default=default,
-        metavar="S",
-        help=help,
-    )
-
-
 def _plan_parser(sub) -> None:
     p = sub.add_parser("plan", help="plan a mission for a scenario")
     p.add_argument(
@@ -317,7 +280,7 @@ def _plan_parser(sub) -> None:
         default="best",
         help="planning method (default best)",
     )
-    _time_limit(
+    time_limit(
         p, None, "planning budget, s (default 120, or the --config file's)"
     )
     p.add_argument(
@@ -346,7 +309,7 @@ def _plan_parser(sub) -> None:
         help="write the mission in lon/lat (a scenario read from a map)",
     )
     _vehicle_args(p)
-    _fleet_args(p)
+    fleet_args(p)
     p.set_defaults(run=cmd_plan)
 
 
@@ -357,11 +320,11 @@ def _generate_parser(sub) -> None:
     )
     g.add_argument(
         "--scale-factor",
-        type=_positive(float),
+        type=positive(float),
         help="free terrain with this scale factor instead",
     )
     g.add_argument(
-        "--points", type=_positive(int), help="number of points (free terrain)"
+        "--points", type=positive(int), help="number of points (free terrain)"
     )
     _road(g, "a road scenario of this type")
     g.add_argument(
@@ -404,7 +367,7 @@ def _reproduce_parser(sub) -> None:
     )
     r.add_argument(
         "--jobs",
-        type=_positive(int),
+        type=positive(int),
         default=2,
         help="local worker processes (default 2)",
     )
@@ -425,8 +388,15 @@ def _reproduce_parser(sub) -> None:
         default="results",
         help="base name of the CSV and Markdown files",
     )
-    _time_limit(r, 120.0, "budget per plan, s (default 120)")
-    _fleet_args(r, many=True)
+    r.add_argument(
+        "--peer-scenarios",
+        metavar="DIR",
+        help="folder of the paper authors' small.json, medium.json and "
+        "large.json (default: $UAVUGV_PEER_SCENARIOS); the suite peer is "
+        "planned when they are found",
+    )
+    time_limit(r, 120.0, "budget per plan, s (default 120)")
+    fleet_args(r, many=True)
     r.set_defaults(run=cmd_reproduce)
 
 
@@ -455,10 +425,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     d.add_argument("--out", default="demo-out", metavar="DIR")
     _seed(d)
-    _time_limit(d, 120.0, "planning budget per method, s (default 120)")
+    time_limit(d, 120.0, "planning budget per method, s (default 120)")
     d.set_defaults(run=cmd_demo)
     _reproduce_parser(sub)
-    add_sweep(sub, METHODS, _positive)
+    add_sweep(sub, METHODS, positive)
     w = sub.add_parser(
         "suites",
         help="write the generated benchmark "

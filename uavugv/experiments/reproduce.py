@@ -248,6 +248,7 @@ def default_suites() -> tuple[str, ...]:
     """The generated suites, and peer where the authors' scenarios are."""
     return (
         (*GENERATED, "peer")
-        if (peer_folder() / "small.json").exists()
+        if peer_folder() is not None
+        and (peer_folder() / "small.json").exists()
         else GENERATED
     )

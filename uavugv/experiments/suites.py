@@ -10,8 +10,9 @@
   suite's maps (scale factors 1.5 / 3 / 9, 30 / 60 / 100 points), every
   point scattered off the streets, up to 1.5 km away: only the UAV can
   visit them, and the UGV can stop anywhere on a street.
-- ``peer``: the authors' own three scenarios, read from
-  ``../shared/peer-scenarios/`` (not copied into the project).
+- ``peer``: the authors' own three scenarios, read from the folder that
+  ``UAVUGV_PEER_SCENARIOS`` (or ``uavugv reproduce --peer-scenarios``)
+  names: they carry no licence, so the project ships none.
 
 Seeds are fixed: scenario k (1..10) of scale s uses seed 100 * s_index + k,
 so :func:`write_suites` always writes the same files.
@@ -19,6 +20,7 @@ so :func:`write_suites` always writes the same files.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from ..errors import InputError
@@ -74,23 +76,34 @@ def write_suites(folder, count: int = COUNT) -> list[Path]:
     return out
 
 
-def peer_folder() -> Path:
-    """Where the authors' scenarios are: ``shared/peer-scenarios`` beside
-    the checkout (or the working directory's parent)."""
-    here = Path(__file__).resolve().parents[3] / "shared" / "peer-scenarios"
-    if here.exists():
-        return here
-    return Path.cwd().resolve().parent / "shared" / "peer-scenarios"
+#: Where the paper authors' three scenarios are looked for (they carry no
+#: licence, so the project ships none): a folder with small.json,
+#: medium.json and large.json.
+PEER_VARIABLE = "UAVUGV_PEER_SCENARIOS"
+
+
+def peer_folder() -> Path | None:
+    """The folder of the authors' scenarios, from the environment variable
+    ``UAVUGV_PEER_SCENARIOS`` (``uavugv reproduce --peer-scenarios`` sets
+    it); ``None`` when it is not set."""
+    value = os.environ.get(PEER_VARIABLE)
+    return Path(value) if value else None
 
 
 def suite_files(suite: str, scale: str, count: int, folder) -> list[Path]:
     """The scenario files of a suite and scale (peer: one file a scale)."""
     if suite == "peer":
-        path = peer_folder() / f"{scale}.json"
-        if not path.exists():
+        folder = peer_folder()
+        path = None if folder is None else folder / f"{scale}.json"
+        if path is None or not path.exists():
+            where = (
+                "not set" if folder is None else f"{folder}, no {scale}.json"
+            )
             raise InputError(
-                f"the peer scenarios are not at {path.parent}: put shared/ "
-                "beside the checkout or leave out --suites peer"
+                f"the authors' scenarios are not found ({PEER_VARIABLE} "
+                f"{where}): point --peer-scenarios at the folder of their "
+                "small.json, medium.json and large.json, or leave out "
+                "--suites peer"
             )
         return [path]
     if suite not in SUITES:

@@ -1,0 +1,28 @@
+"""The shared argument types and groups of the command line."""
+
+from __future__ import annotations
+
+import argparse
+
+import pytest
+
+from uavugv.cli_args import fleet_args, positive, time_limit
+
+
+def test_positive_numbers_only():
+    assert positive(float)("2.5") == 2.5
+    with pytest.raises(argparse.ArgumentTypeError, match="must be positive"):
+        positive(int)("0")
+    with pytest.raises(argparse.ArgumentTypeError, match="is not a number"):
+        positive(int)("two")
+
+
+def test_fleet_args_one_or_many():
+    one, many = argparse.ArgumentParser(), argparse.ArgumentParser()
+    fleet_args(one)
+    fleet_args(many, many=True)
+    time_limit(one, 30.0, "budget")
+    a = one.parse_args(["--uavs", "3"])
+    assert (a.uavs, a.ugvs, a.chargers, a.time_limit) == (3, 1, 1, 30.0)
+    b = many.parse_args(["--uavs", "1", "2", "4"])
+    assert b.uavs == [1, 2, 4] and b.chargers == [1]
