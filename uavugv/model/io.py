@@ -1,6 +1,6 @@
 """Reading and writing scenario files.
 
-One reader for both forms (MODEL.md, "The scenario exchange format"):
+One reader for both forms (docs/model.md, "Scenario files"):
 ``{"units": "m" | "mile", "depot": [x, y], "targets": [[x, y], ...],
 "road_nodes": [...], "road_edges": [[i, j], ...]}``; the road fields are
 optional and other fields are ignored. The project's own files are the same

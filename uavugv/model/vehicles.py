@@ -1,6 +1,6 @@
 """The two vehicles and the UAV's recharge model, in SI units.
 
-Defaults are those of MODEL.md: the paper's power curves (Eq. 1 and 2) and the
+Defaults are those of the model reference (docs/model.md): the paper's power curves (Eq. 1 and 2) and the
 speeds and battery of the authors' reference code.
 """
 

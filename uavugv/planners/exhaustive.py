@@ -12,7 +12,7 @@ Rendezvous are at stop candidates (the points the UGV can visit, and the
 depot). The search is exact for the split objective (a full recharge after
 every flight, paid at landing); the plans are then built with lazy
 recharges, which can only shorten them, and the shortest built plan of a
-shortlist is returned. It is not the optimum over every plan MODEL.md
+shortlist is returned. It is not the optimum over every plan docs/model.md
 allows; the lower bound of :mod:`uavugv.solvers.bounds` brackets that
 from below.
 """

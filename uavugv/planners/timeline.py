@@ -157,7 +157,7 @@ class MissionBuilder:
         """Ride on the UGV through its legs from ``t0`` to ``t1``.
 
         The UAV must be where the UGV is at ``t0``; the ride copies the UGV
-        legs of that interval exactly (MODEL.md).
+        legs of that interval exactly (docs/model.md).
         """
         self.uav_wait_until(t0)
         assert self.uav_time == t0, (self.uav_time, t0)
