@@ -47,6 +47,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--side", type=int, default=141)
     parser.add_argument("--targets", type=int, default=100)
+    parser.add_argument(
+        "--capacity",
+        type=float,
+        default=287.7,
+        help="UAV battery, kJ (40 gives about 2 km of range: many stops)",
+    )
     args = parser.parse_args()
     start = time.perf_counter()
     s = street_grid(args.side, args.targets)
@@ -54,12 +60,14 @@ def main() -> None:
     print(f"{s.describe()}, {len(s.road.edges)} edges; built in {built:.1f} s")
     for method in ("paper-cp", "best"):
         start = time.perf_counter()
-        p = uavugv.plan(s, method, time_limit=120)
+        uav = uavugv.UAV(capacity=args.capacity * 1000)
+        p = uavugv.plan(s, method, uav=uav, time_limit=120)
         wall = time.perf_counter() - start
         ok = uavugv.verify(p).ok
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         print(
-            f"{method}: {p.mission_time / 60:.1f} min, {wall:.1f} s, "
+            f"{method} ({args.capacity:g} kJ): {p.mission_time / 60:.1f} min, "
+            f"{len(p.stops)} stops, {wall:.1f} s, "
             f"verified {ok}, peak memory so far {peak:.0f} MiB"
         )
 

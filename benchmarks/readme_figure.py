@@ -3,7 +3,9 @@ small type-B road scenario (targets off the roads), with their timelines.
 
 Usage::
 
-    python benchmarks/readme_figure.py   # writes data/results/figures/readme-mission.png
+    python benchmarks/readme_figure.py
+
+writes ``data/results/figures/readme-mission.png``.
 """
 
 from __future__ import annotations
@@ -11,10 +13,10 @@ from __future__ import annotations
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-import uavugv  # noqa: E402
-from uavugv.views.plotting import plot_mission, plot_timeline  # noqa: E402
+import uavugv
+from uavugv.views.plotting import plot_mission, plot_timeline
 
 
 def main() -> None:
