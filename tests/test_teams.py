@@ -68,3 +68,20 @@ def test_fleet_bound_falls_with_more_vehicles(scenario):
     ]
     assert bounds[0] >= bounds[1] >= bounds[2]
     assert bounds[0] > bounds[2]
+
+
+def test_more_helpers_than_depot_trips():
+    """Four UAVs where one round trip out of the depot serves every point
+    near it: the helpers without a trip stay home, and the plan verifies
+    (a crash the fleet benchmark found)."""
+    import numpy as np
+
+    from uavugv import Scenario
+
+    points = np.array(
+        [[500.0, 0.0], [600.0, 100.0], [20000.0, 0.0], [21000.0, 500.0]]
+    )
+    s = Scenario((0.0, 0.0), points)
+    p = plan(s, "best", uavs=4, **FAST)
+    assert_valid(p)
+    assert p.mission_time <= plan(s, "best", **FAST).mission_time + 1e-6

@@ -1,7 +1,8 @@
 """The two vehicles and the UAV's recharge model, in SI units.
 
-Defaults are those of the model reference (docs/model.md): the paper's power curves (Eq. 1 and 2) and the
-speeds and battery of the authors' reference code.
+Defaults are those of the model reference (docs/model.md): the paper's
+power curves (Eq. 1 and 2) and the speeds and battery of the authors'
+reference code.
 """
 
 from __future__ import annotations

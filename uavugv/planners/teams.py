@@ -226,7 +226,14 @@ def _helped(sub, fleet, team, lead, plan_one, plan_args, ids):
         )
         out.append(option)
         record = option[1]
-        helper_end = max(option[0][fleet.uav_ids[i]][-1].t1 for i in helpers)
+        helper_end = max(
+            (
+                option[0][fleet.uav_ids[i]][-1].t1
+                for i in helpers
+                if option[0].get(fleet.uav_ids[i])
+            ),
+            default=0.0,
+        )
         if helper_end <= record.mission_time - 1e-9 or len(share) < 2:
             break
     return out
@@ -246,10 +253,12 @@ def _helped_once(
     flown = depot_sorties(
         sub, share, [fleet.uavs[i] for i in helpers], time_limit=limit
     )
-    for i, own in zip(helpers, flown):
+    # A helper with no trip (fewer trips than helpers) stays at home.
+    flew = [(i, own) for i, own in zip(helpers, flown) if own]
+    for i, own in flew:
         legs[fleet.uav_ids[i]] = _renumber(tuple(own), ids)
     end = max(leg[-1].t1 for leg in legs.values() if leg)
-    uavs = tuple(fleet.uav_ids[i] for i in (lead, *helpers))
+    uavs = tuple(fleet.uav_ids[i] for i in (lead, *(i for i, _ in flew)))
     record = TeamRecord(record.ugv, uavs, tuple(ids), "best+depot", end)
     return legs, record, stops
 

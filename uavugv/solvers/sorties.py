@@ -10,7 +10,8 @@ a routing vehicle). When O is the depot, round trips out of the depot are
 allowed too, recharging at the depot before the UGV leaves.
 
 A flight from O to D with no points is a *ride*: the UAV lands on the UGV and
-is carried (docs/model.md), which is how a leg longer than the range is crossed.
+is carried (docs/model.md), which is how a leg longer than the range is
+crossed.
 
 The objective is what the subproblem adds to the mission: the time from the
 UGV's departure from O until it may leave D, beyond its own drive,
