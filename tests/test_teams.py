@@ -85,3 +85,14 @@ def test_more_helpers_than_depot_trips():
     p = plan(s, "best", uavs=4, **FAST)
     assert_valid(p)
     assert p.mission_time <= plan(s, "best", **FAST).mission_time + 1e-6
+
+
+def test_fleets_on_a_road_the_search_cut_verify():
+    """On roads the meet-anywhere search cuts long edges; a fleet plan
+    holds the finest network and every team's drives and rides through
+    its cut nodes (plans of the fleet benchmark failed here once)."""
+    s = road_scenario("small", "B", seed=2)
+    for k, m in ((2, 1), (2, 2)):
+        p = plan(s, "best", uavs=k, ugvs=m, **FAST)
+        assert_valid(p)
+        assert len(p.scenario.road.nodes) >= len(s.road.nodes)

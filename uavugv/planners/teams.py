@@ -136,20 +136,64 @@ def _teams_plan(
     scenario, fleet, method, plan_one, teams, plan_args, deadline
 ) -> FleetPlan:
     legs: dict[str, tuple[Leg, ...]] = {}
-    records, stops = [], []
+    records, stops, roads = [], [], []
     for team in divide(scenario, fleet, teams):
-        team_legs, record, team_stops = _plan_team(
+        team_legs, record, team_stops, road = _plan_team(
             scenario, fleet, team, method, plan_one, plan_args, deadline
         )
         legs.update(team_legs)
         records.append(record)
         stops += team_stops
+        roads.append(road)
+    scenario, legs = _on_the_finest_road(scenario, legs, roads)
     depot = (float(scenario.depot[0]), float(scenario.depot[1]))
     for vid in fleet.ids:
         if vid not in legs:
             legs[vid] = (_at_home(depot, fleet, vid),)
     details = FleetDetails(teams=tuple(records), stops=tuple(stops))
     return FleetPlan(scenario, fleet, legs, method, PlanInfo(details=details))
+
+
+def _on_the_finest_road(scenario, legs, roads):
+    """The fleet on one road network: the finest the teams drove on (the
+    meet-anywhere search cuts long edges into collinear pieces, the same
+    cuts for every team), every drive and ride path given the cut nodes
+    it passes through, so that each segment is an edge of that network."""
+    finer = [r for r in roads if r is not None]
+    if scenario.road is None or not finer:
+        return scenario, legs
+    road = max(finer, key=lambda r: len(r.nodes))
+    if len(road.nodes) == len(scenario.road.nodes):
+        return scenario, legs
+    cuts = road.nodes[len(scenario.road.nodes) :]
+    refined = {
+        vid: tuple(
+            replace(leg, path=_through(leg.path, cuts))
+            if leg.mode in (Mode.DRIVE, Mode.RIDE) and len(leg.path) > 1
+            else leg
+            for leg in timeline
+        )
+        for vid, timeline in legs.items()
+    }
+    return scenario.replace(road=road), refined
+
+
+def _through(path, cuts: np.ndarray) -> tuple:
+    """``path`` with every cut node that lies on one of its segments."""
+    out = [path[0]]
+    for a, b in pairwise(path):
+        a_, b_ = np.asarray(a), np.asarray(b)
+        ab = b_ - a_
+        length2 = float(ab @ ab)
+        if length2 > 0:
+            t = (cuts - a_) @ ab / length2
+            foot = a_ + t[:, None] * ab
+            off = np.hypot(*(cuts - foot).T)
+            on = np.flatnonzero((off <= 1e-6) & (t > 1e-12) & (t < 1 - 1e-12))
+            for k in on[np.argsort(t[on], kind="stable")]:
+                out.append((float(cuts[k][0]), float(cuts[k][1])))
+        out.append(b)
+    return tuple(out)
 
 
 def _at_home(depot, fleet: Fleet, vid: str) -> Leg:
@@ -171,7 +215,7 @@ def _plan_team(
     """
     ugv_id = fleet.ugv_ids[team.ugv]
     if not team.points:
-        return {}, TeamRecord(ugv_id, (), (), "idle", 0.0), []
+        return {}, TeamRecord(ugv_id, (), (), "idle", 0.0), [], None
     ids = team.points
     sub = _sub_scenario(scenario, ids)
     ugv = fleet.ugvs[team.ugv]
@@ -246,7 +290,7 @@ def _helped_once(
     far = _sub_scenario(sub, rest)
     ugv = fleet.ugvs[team.ugv]
     one = plan_one(far, "best", uav=fleet.uavs[lead], ugv=ugv, **plan_args)
-    legs, record, stops = _from_one(
+    legs, record, stops, road = _from_one(
         one, fleet, team, lead, [ids[j] for j in rest], "best+depot"
     )
     limit = plan_args["options"].sortie.time_limit
@@ -260,7 +304,7 @@ def _helped_once(
     end = max(leg[-1].t1 for leg in legs.values() if leg)
     uavs = tuple(fleet.uav_ids[i] for i in (lead, *(i for i, _ in flew)))
     record = TeamRecord(record.ugv, uavs, tuple(ids), "best+depot", end)
-    return legs, record, stops
+    return legs, record, stops, road
 
 
 def _squad(sub, fleet, team, method, plan_one, plan_args, ids):
@@ -296,7 +340,7 @@ def _squad(sub, fleet, team, method, plan_one, plan_args, ids):
         "squad",
         end,
     )
-    return legs, record, list(details.stops)
+    return legs, record, list(details.stops), None
 
 
 def _from_one(one: Plan, fleet, team: Team, lead, ids, how: str):
@@ -313,7 +357,7 @@ def _from_one(one: Plan, fleet, team: Team, lead, ids, how: str):
         legs[fleet.uav_ids[lead]] = _renumber(uav_legs, ids)
         used = (fleet.uav_ids[lead],)
     record = TeamRecord(ugv_id, used, tuple(ids), how, one.mission_time)
-    return legs, record, list(one.stops)
+    return legs, record, list(one.stops), one.scenario.road
 
 
 def _renumber(legs, ids) -> tuple[Leg, ...]:
