@@ -169,7 +169,7 @@ class Ground:
 
 #: Road networks up to this many nodes get every node as a site and
 #: all-pairs shortest paths; bigger ones are street maps (module docstring).
-ALL_PAIRS_UP_TO = 3000
+ALL_PAIRS_UP_TO = 600
 #: About how many nodes of a street map become sites besides the depot and
 #: the points' nodes.
 MAP_SITES = 600
