@@ -8,7 +8,7 @@ import pytest
 
 from uavugv import plan
 from uavugv.experiments.generate import free_scenario
-from uavugv.views.scene3d import export_html
+from uavugv.views.scene3d import export_html, free_port
 from uavugv.views.scene_key import UAV_RGB, UGV_RGB
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -148,14 +148,6 @@ def test_the_3d_view_frames_every_point(tmp_path, where):
     assert pixels_near(around, (20, 20, 20), tol=40) > 3, "no depot there"
 
 
-def _free_port() -> int:
-    import socket
-
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return sock.getsockname()[1]
-
-
 @pytest.mark.skipif(
     CHROMIUM is None and not os.environ.get("CI"),
     reason="no chromium here (.ci/run installs it)",
@@ -177,7 +169,7 @@ def test_sliders_notebook_in_jupyterlab(tmp_path):
     root.mkdir()
     notebook = Path(__file__).parents[1] / "notebooks" / "07_sliders.ipynb"
     (root / notebook.name).write_bytes(notebook.read_bytes())
-    port, token = _free_port(), secrets.token_hex(8)
+    port, token = free_port(), secrets.token_hex(8)
     env = dict(os.environ)
     for name in ("CONFIG", "DATA", "RUNTIME"):
         env[f"JUPYTER_{name}_DIR"] = str(tmp_path / name.lower())

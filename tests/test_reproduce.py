@@ -7,6 +7,7 @@ import pytest
 import uavugv.experiments.runner as runner
 from uavugv.cli import main
 from uavugv.experiments.reproduce import COLUMNS, read_results, reproduce
+from uavugv.views.scene3d import free_port
 
 SMALL = {
     "suites": ("free", "road"),
@@ -168,14 +169,6 @@ def test_fleets_get_their_own_files_and_table(tmp_path):
     assert again[0]["mission_time_min"] == rows[1]["mission_time_min"]
 
 
-def _free_port() -> int:
-    import socket
-
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return sock.getsockname()[1]
-
-
 class _Cluster:
     """``dask scheduler`` and ``dask worker`` processes on 127.0.0.1,
     started from ``where`` (not the project), as on any cluster."""
@@ -187,7 +180,7 @@ class _Cluster:
         from pathlib import Path
 
         dask = str(Path(sys.executable).parent / "dask")
-        self.port = _free_port()
+        self.port = free_port()
         self.address = f"tcp://127.0.0.1:{self.port}"
         quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
         self.scheduler = subprocess.Popen(

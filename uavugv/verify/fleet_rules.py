@@ -24,6 +24,7 @@ from .record import TIME_TOL, PlanRecord, as_point, close, finite
 from .rules import (
     check_timeline,
     check_visits,
+    compare_metrics,
     drives_rule,
     flights_rule,
     fuel_rule,
@@ -257,20 +258,7 @@ def fleet_metrics_rule(f: FleetRecord) -> list[str]:
     """The file's metrics are those the legs give (the fleet's sums)."""
     if f.fleet is None:
         return []
-    mine = f.metrics()
-    bad = []
-    for key in ("mission_time", "uav_energy", "ugv_energy", "total_energy"):
-        if key not in f.claimed:
-            bad.append(f"metrics.{key} is missing")
-            continue
-        value, claimed = getattr(mine, key), f.claimed[key]
-        if not finite(claimed) or abs(claimed - value) > (
-            1e-6 * max(1.0, abs(value))
-        ):
-            bad.append(
-                f"metrics.{key} is {claimed!r} but the legs give {value:.6g}"
-            )
-    return bad
+    return compare_metrics(f.metrics(), f.claimed)
 
 
 #: Single-vehicle rules run on each UAV's record.

@@ -339,18 +339,22 @@ def waits_rule(r: PlanRecord) -> list[str]:
 
 def metrics_rule(r: PlanRecord) -> list[str]:
     """The file's metrics are those the legs give."""
+    return compare_metrics(r.metrics(), r.claimed)
+
+
+def compare_metrics(mine, claimed: dict) -> list[str]:
+    """Where a file's ``metrics`` differ from those its legs give."""
     bad = []
-    mine = r.metrics()
     for key in ("mission_time", "uav_energy", "ugv_energy", "total_energy"):
-        if key not in r.claimed:
+        if key not in claimed:
             bad.append(f"metrics.{key} is missing")
             continue
-        value, claimed = getattr(mine, key), r.claimed[key]
-        if not finite(claimed) or abs(claimed - value) > (
+        value, given = getattr(mine, key), claimed[key]
+        if not finite(given) or abs(given - value) > (
             1e-6 * max(1.0, abs(value))
         ):
             bad.append(
-                f"metrics.{key} is {claimed!r} but the legs give {value:.6g}"
+                f"metrics.{key} is {given!r} but the legs give {value:.6g}"
             )
     return bad
 
