@@ -30,11 +30,10 @@ from .report import (
     headline,
     paper_tables,
 )
-from .runner import SINGLE, fleet_label, run_tasks
+from .runner import SINGLE, check_run, fleet_label, run_tasks
 from .suites import (
     GENERATED,
     SCALES,
-    SUITES,
     peer_folder,
     suite_files,
 )
@@ -159,18 +158,7 @@ def reproduce(
     list of dict
         One row per task, with the columns of :data:`COLUMNS`.
     """
-    for label, values, allowed in (
-        ("suite", suites, SUITES),
-        ("scale", scales, SCALES),
-        ("method", methods, METHODS),
-    ):
-        for v in values:
-            if v not in allowed:
-                raise InputError(
-                    f"unknown {label} {v!r}: use {', '.join(allowed)}"
-                )
-    if not 1 <= count <= 10:
-        raise InputError(f"count must be 1 to 10, got {count}")
+    check_run(suites, scales, methods, count)
     if jobs < 1:
         raise InputError(f"jobs must be at least 1, got {jobs}")
     out = Path(out)

@@ -21,10 +21,10 @@ from ..model.files import read_json, write_json
 from ..model.io import scenario_from_dict, scenario_to_dict
 from ..model.mission import load_plan
 from ..model.vehicles import UAV, RechargeModel
-from ..planners.api import plan
+from ..planners.api import METHODS, plan
 from ..solvers.bounds import mission_lower_bound
 from ..verify import verify
-from .suites import load
+from .suites import SCALES, SUITES, load
 
 #: The fleet label of one UAV, one UGV and one charger.
 SINGLE = "1x1c1"
@@ -287,3 +287,20 @@ def run_tasks(tasks, *, jobs: int = 2, executor=None, progress=True):
         elif owned:
             owned.close()
     return [rows[k] for k in range(len(tasks))]
+
+
+def check_run(suites, scales, methods, count: int) -> None:
+    """One-line errors for suites, scales, methods or a count a run
+    (``reproduce``, ``sweep``) does not know."""
+    for label, given, allowed in (
+        ("suite", suites, SUITES),
+        ("scale", scales, SCALES),
+        ("method", methods, METHODS),
+    ):
+        for v in given:
+            if v not in allowed:
+                raise InputError(
+                    f"unknown {label} {v!r}: use {', '.join(allowed)}"
+                )
+    if not 1 <= count <= 10:
+        raise InputError(f"count must be 1 to 10, got {count}")

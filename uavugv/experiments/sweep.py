@@ -25,9 +25,8 @@ from pathlib import Path
 from ..errors import InputError
 from ..model.files import write_text
 from ..model.vehicles import UAV
-from ..planners.api import METHODS
-from .runner import fleet_label, run_tasks
-from .suites import SCALES, SUITES, suite_files
+from .runner import check_run, fleet_label, run_tasks
+from .suites import suite_files
 
 _DEFAULT = UAV()
 #: The parameters a sweep can vary, as the CSV names them.
@@ -96,17 +95,7 @@ def sweep_tasks(
     return tasks
 
 
-def _check(suites, scales, methods, values) -> None:
-    for label, given, allowed in (
-        ("suite", suites, SUITES),
-        ("scale", scales, SCALES),
-        ("method", methods, METHODS),
-    ):
-        for v in given:
-            if v not in allowed:
-                raise InputError(
-                    f"unknown {label} {v!r}: use {', '.join(allowed)}"
-                )
+def _check(values) -> None:
     for label, given in values.items():
         if not given:
             raise InputError(f"give at least one {label}")
@@ -164,9 +153,8 @@ def sweep(
         "recharges": recharges,
         "uavs": uavs,
     }
-    _check(suites, scales, methods, values)
-    if not 1 <= count <= 10:
-        raise InputError(f"count must be 1 to 10, got {count}")
+    check_run(suites, scales, methods, count)
+    _check(values)
     out = Path(out)
     tasks = sweep_tasks(
         suites=suites,
