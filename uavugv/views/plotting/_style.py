@@ -69,3 +69,32 @@ def draw_ground(ax, scenario, *, points: bool = True) -> None:
         zorder=5,
         label="depot",
     )
+
+
+def draw_leg_bar(ax, leg, row: float) -> None:
+    """One leg of a timeline as a bar in its mode's colour (minutes)."""
+    if leg.t1 > leg.t0:
+        ax.broken_barh(
+            [(leg.t0 / 60, (leg.t1 - leg.t0) / 60)],
+            (row - 0.35, 0.7),
+            facecolors=MODE_COLOURS[leg.mode],
+        )
+
+
+def finish_timeline(ax, plan, labels, *, loc: str, anchor) -> None:
+    """Rows labelled, time in minutes over the mission, the mode key."""
+    import matplotlib.patches as mpatches
+
+    ax.set_yticks(range(len(labels)), labels)
+    ax.set_xlabel("time (min)")
+    ax.set_xlim(0, max(plan.mission_time / 60, 1e-9))
+    handles = [
+        mpatches.Patch(color=c, label=m) for m, c in MODE_COLOURS.items()
+    ]
+    ax.legend(
+        handles=handles,
+        ncol=5,
+        fontsize="x-small",
+        loc=loc,
+        bbox_to_anchor=anchor,
+    )

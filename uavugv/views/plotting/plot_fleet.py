@@ -3,10 +3,17 @@ entry; the timeline one row per vehicle with each UGV's charger use."""
 
 from __future__ import annotations
 
-import matplotlib.patches as mpatches
-
 from ..playback import charging_on, is_uav, timelines
-from ._style import MODE_COLOURS, STOP, axes, draw_ground, finish_map, km
+from ._style import (
+    MODE_COLOURS,
+    STOP,
+    axes,
+    draw_ground,
+    draw_leg_bar,
+    finish_map,
+    finish_timeline,
+    km,
+)
 
 #: One colour per vehicle in id order; the first ones match a one-UAV plan.
 UAV_COLOURS = ("tab:blue", "tab:cyan", "tab:purple", "tab:pink", "tab:olive")
@@ -109,24 +116,7 @@ def plot_fleet_timeline(plan, ax=None) -> None:
             labels.append(f"{vid} charging (of {chargers})")
             row += 1
         for leg in legs:
-            if leg.t1 > leg.t0:
-                ax.broken_barh(
-                    [(leg.t0 / 60, (leg.t1 - leg.t0) / 60)],
-                    (row - 0.35, 0.7),
-                    facecolors=MODE_COLOURS[leg.mode],
-                )
+            draw_leg_bar(ax, leg, row)
         labels.append(vid)
         row += 1
-    ax.set_yticks(range(row), labels)
-    ax.set_xlabel("time (min)")
-    ax.set_xlim(0, max(plan.mission_time / 60, 1e-9))
-    handles = [
-        mpatches.Patch(color=c, label=m) for m, c in MODE_COLOURS.items()
-    ]
-    ax.legend(
-        handles=handles,
-        ncol=5,
-        fontsize="x-small",
-        loc="lower center",
-        bbox_to_anchor=(0.5, 1.0),
-    )
+    finish_timeline(ax, plan, labels, loc="lower center", anchor=(0.5, 1.0))
