@@ -1,6 +1,7 @@
 """uavugv reproduce: tasks, skipping, reports, executors (Dask too)."""
 
 import csv
+import re
 
 import pytest
 
@@ -46,6 +47,8 @@ def test_rows_and_files(first_run):
         "free-mission.png",
         "road-energy.png",
     } <= figures
+    linked = set(re.findall(r"!\[[^]]+\]\(figures/([\w.-]+)\)", text))
+    assert linked == figures, "the report shows every figure it wrote"
 
 
 def test_type_b_road_refuses_ugv_only(first_run):

@@ -44,6 +44,7 @@ def test_every_combination_is_planned_and_verified(rows):
     assert (out / "sweep.png").exists()
     text = (out / "sweep.md").read_text()
     assert "## Against capacity_kj" in text and "## Against uavs" in text
+    assert "](sweep.png)" in text, "the table shows its figure"
 
 
 def test_more_fuel_and_more_uavs_are_reflected(rows):

@@ -12,7 +12,7 @@ The package is layered; each layer imports only those above it:
 4. :mod:`uavugv.verify` (the plan checker; it reads only the model)
 5. :mod:`uavugv.experiments` (generators, suites, ``reproduce``) and
    :mod:`uavugv.views` (plots, 3D, widgets; loaded only when used)
-6. :mod:`uavugv.cli`
+6. ``uavugv.cli`` (the :doc:`command line </docs/cli>`)
 
 The names a user needs are re-exported here.
 """

@@ -350,14 +350,21 @@ def _reproduce_parser(sub) -> None:
         help="default: free road grid, and peer where the authors' "
         "scenarios are found",
     )
-    r.add_argument("--scales", nargs="+", choices=("small", "medium", "large"))
+    r.add_argument(
+        "--scales",
+        nargs="+",
+        choices=("small", "medium", "large"),
+        help="default: all three",
+    )
     r.add_argument(
         "--count",
         type=int,
         default=10,
         help="scenarios per scale, 1-10 (default 10)",
     )
-    r.add_argument("--methods", nargs="+", choices=METHODS)
+    r.add_argument(
+        "--methods", nargs="+", choices=METHODS, help="default: all four"
+    )
     r.add_argument(
         "--recharge",
         nargs="+",
@@ -376,7 +383,12 @@ def _reproduce_parser(sub) -> None:
         metavar="ADDRESS",
         help="a Dask scheduler, tcp://HOST:PORT, instead of local processes",
     )
-    r.add_argument("--out", default="data/results", metavar="DIR")
+    r.add_argument(
+        "--out",
+        default="data/results",
+        metavar="DIR",
+        help="where plans, tables and figures go (default data/results)",
+    )
     r.add_argument(
         "--scenarios",
         default="data/scenarios",
@@ -423,7 +435,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="the main job: plan a generated medium "
         "scenario with every method and write the plans",
     )
-    d.add_argument("--out", default="demo-out", metavar="DIR")
+    d.add_argument(
+        "--out", default="demo-out", metavar="DIR", help="default demo-out"
+    )
     _seed(d)
     time_limit(d, 120.0, "planning budget per method, s (default 120)")
     d.set_defaults(run=cmd_demo)
@@ -434,8 +448,15 @@ def build_parser() -> argparse.ArgumentParser:
         help="write the generated benchmark "
         "suites (free, road and grid, 3 scales x 10)",
     )
-    w.add_argument("--out", default="data/scenarios", metavar="DIR")
-    w.add_argument("--count", type=int, default=10)
+    w.add_argument(
+        "--out",
+        default="data/scenarios",
+        metavar="DIR",
+        help="default data/scenarios",
+    )
+    w.add_argument(
+        "--count", type=int, default=10, help="scenarios per scale (10)"
+    )
     w.set_defaults(run=cmd_suites)
     return parser
 

@@ -59,7 +59,11 @@ def add_sweep(sub, methods, positive) -> None:
     )
     p.add_argument("--count", type=int, default=10, help="scenarios per scale")
     p.add_argument(
-        "--methods", nargs="+", default=["paper-cp", "best"], choices=methods
+        "--methods",
+        nargs="+",
+        default=["paper-cp", "best"],
+        choices=methods,
+        help="default paper-cp best",
     )
     p.add_argument(
         "--capacities",
@@ -78,7 +82,11 @@ def add_sweep(sub, methods, positive) -> None:
         help="UAV speeds (default 10.0584)",
     )
     p.add_argument(
-        "--recharge", nargs="+", default=["rate"], choices=("rate", "constant")
+        "--recharge",
+        nargs="+",
+        default=["rate"],
+        choices=("rate", "constant"),
+        help="recharge models (default rate)",
     )
     p.add_argument(
         "--uavs",
@@ -88,15 +96,33 @@ def add_sweep(sub, methods, positive) -> None:
         metavar="K",
         help="UAVs on the UGV (default 1)",
     )
-    p.add_argument("--jobs", type=positive(int), default=2)
+    p.add_argument(
+        "--jobs",
+        type=positive(int),
+        default=2,
+        help="local worker processes (default 2)",
+    )
     p.add_argument(
         "--executor",
         metavar="ADDRESS",
         help="a Dask scheduler, tcp://HOST:PORT, instead of local processes",
     )
-    p.add_argument("--out", default="data/results/sweep", metavar="DIR")
-    p.add_argument("--scenarios", default="data/scenarios", metavar="DIR")
-    p.add_argument("--name", default="sweep")
+    p.add_argument(
+        "--out",
+        default="data/results/sweep",
+        metavar="DIR",
+        help="where plans, the table and the figure go "
+        "(default data/results/sweep)",
+    )
+    p.add_argument(
+        "--scenarios",
+        default="data/scenarios",
+        metavar="DIR",
+        help="folder of the generated suites",
+    )
+    p.add_argument(
+        "--name", default="sweep", help="base name of the files (sweep)"
+    )
     p.add_argument(
         "--time-limit",
         type=positive(float),

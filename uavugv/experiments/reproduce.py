@@ -4,14 +4,14 @@
 fleet) and runs them on any ``concurrent.futures`` executor (local
 processes by default; ``tcp://HOST:PORT`` for a Dask distributed
 scheduler). A task carries what it needs (the scenario itself, the
-vehicles, the method, the budget; :func:`work_of`) and its worker returns
-the plan, or the refusal, to the client (:func:`run_task`): workers need
-the package installed and nothing else, no shared disk or working
-directory. The client alone writes files, atomically, as results arrive,
-and skips plans already written, so that an interrupted run resumes. A
-task that keeps failing is reported with its reason in the results and
-the run goes on. Then it writes ``results.csv``, the paper's tables in
-Markdown and the figures.
+vehicles, the method, the budget; :func:`~uavugv.experiments.runner.work_of`)
+and its worker returns the plan, or the refusal, to the client
+(:func:`~uavugv.experiments.runner.run_task`): workers need the package
+installed and nothing else, no shared disk or working directory. The client
+alone writes files, atomically, as results arrive, and skips plans already
+written, so that an interrupted run resumes. A task that keeps failing is
+reported with its reason in the results and the run goes on. Then it writes
+``results.csv``, the paper's tables in Markdown and the figures.
 """
 
 from __future__ import annotations
@@ -38,6 +38,7 @@ from .suites import (
     suite_files,
 )
 
+#: The columns of ``results.csv``, in order.
 COLUMNS = (
     "suite",
     "scale",
@@ -213,11 +214,27 @@ def write_reports(
             "## Fleets: mean mission against the number of vehicles\n",
             fleet_table(rows + fleet_rows),
         ]
-    write_text(out / f"{name}.md", "\n".join(text) + "\n")
     if figures:
         from ..views.plotting.plot_results import write_figures
 
-        write_figures(rows, out / "figures")
+        text += ["", "## Figures\n"]
+        for path in write_figures(rows, out / "figures"):
+            text.append(f"![{_caption(path.stem)}](figures/{path.name})\n")
+    write_text(out / f"{name}.md", "\n".join(text) + "\n")
+
+
+def _caption(stem: str) -> str:
+    """What a figure of :func:`write_reports` shows, from its file name."""
+    named = {
+        "compute-time": "computational time per method and scale",
+        "cooperative-vs-ugv": "cooperative mission time against the UGV's "
+        "alone, per scenario",
+    }
+    if stem in named:
+        return named[stem]
+    suite, metric = stem.rsplit("-", 1)
+    what = "mission time" if metric == "mission" else "energy"
+    return f"{suite} suite: {what} per scenario and method"
 
 
 def read_results(path) -> list[dict]:

@@ -31,6 +31,7 @@ from .suites import suite_files
 _DEFAULT = UAV()
 #: The parameters a sweep can vary, as the CSV names them.
 PARAMETERS = ("capacity_kj", "uav_speed", "recharge", "uavs")
+#: The columns of ``sweep.csv``: the parameters, then the results.
 COLUMNS = (
     "suite",
     "scale",
@@ -236,6 +237,11 @@ def write_sweep(rows, out, *, name: str = "sweep", figures: bool = True):
     tmp.replace(out / f"{name}.csv")
     params = swept(rows) or ["capacity_kj"]
     text = [f"# Sweep ({len(rows)} plans)\n"]
+    if figures:
+        text.append(
+            f"![mission time and energy against {', '.join(params)}: "
+            f"median and quartiles over the scenarios]({name}.png)\n"
+        )
     for p in params:
         text += [
             f"## Against {p}: median (quartiles) over the scenarios"

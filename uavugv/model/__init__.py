@@ -7,9 +7,11 @@
   "same place" tolerance.
 - :mod:`~uavugv.model.legs`: legs, leg modes and metrics.
 - :mod:`~uavugv.model.records`: what each planner records, as typed
-  values; :mod:`~uavugv.model.info`: :class:`PlanInfo`, which carries them
-  with the bound and the candidates of ``best``, and the file's ``info``.
-- :mod:`~uavugv.model.mission`: :class:`Plan` and the plan file.
+  values; :mod:`~uavugv.model.info`: :class:`~uavugv.model.info.PlanInfo`,
+  which carries them with the bound and the candidates of ``best``, and the
+  file's ``info``.
+- :mod:`~uavugv.model.mission`: :class:`~uavugv.model.mission.Plan` and the
+  plan file.
 - :mod:`~uavugv.model.io`, :mod:`~uavugv.model.files`: scenario files,
   JSON and atomic writes.
 

@@ -5,9 +5,10 @@ A :class:`Fleet` names its vehicles ``uav1`` ... ``uavK`` and ``ugv1`` ...
 ``ugvM``; each UGV has ``chargers`` (how many UAVs may recharge on it at
 the same instant) and ``carry`` (how many may ride on it). A
 :class:`FleetPlan` holds one timeline per vehicle; a UAV leg that rides,
-recharges or waits on a UGV names it (:attr:`Leg.ugv`, ``None`` at the
-depot). A fleet of one UAV and one UGV is written as ``uavugv-plan/1``,
-exactly as :class:`~uavugv.model.mission.Plan` writes it.
+recharges or waits on a UGV names it (``Leg.ugv``,
+:class:`~uavugv.model.legs.Leg`, ``None`` at the depot). A fleet of one UAV and
+one UGV is written as ``uavugv-plan/1``, exactly as
+:class:`~uavugv.model.mission.Plan` writes it.
 """
 
 from __future__ import annotations
@@ -199,7 +200,8 @@ class FleetPlan:
         What was planned for.
     legs
         Vehicle id -> its timeline, contiguous from t = 0 at the depot back
-        to it; UAV legs on a UGV name it (:attr:`Leg.ugv`).
+        to it; UAV legs on a UGV name it (``Leg.ugv``,
+        :class:`~uavugv.model.legs.Leg`).
     method
         The planning method.
     info

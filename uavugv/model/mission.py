@@ -34,7 +34,7 @@ class Plan:
     method
         The planning method.
     info
-        How the plan was made (:class:`~uavugv.model.records.PlanInfo`):
+        How the plan was made (:class:`~uavugv.model.info.PlanInfo`):
         the method's record, the candidates of ``best``, the lower bound,
         the compute time.
     """

@@ -43,7 +43,7 @@ def _as_points(name: str, value, allow_empty: bool = True) -> np.ndarray:
 
 
 #: Above this many nodes shortest paths come from Dijkstra, not
-#: Floyd-Warshall (:meth:`RoadNetwork._shortest`).
+#: Floyd-Warshall (``RoadNetwork._shortest``).
 DIJKSTRA_FROM = 600
 
 

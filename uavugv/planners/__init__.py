@@ -1,10 +1,13 @@
 """The planners: they compose the solvers into missions.
 
-- :mod:`~uavugv.planners.api`: :func:`plan` and :data:`METHODS`, ``best``.
-- :mod:`~uavugv.planners.options`: :class:`PlannerOptions` and its groups
-  (cover, tour, sortie, leapfrog), loadable from TOML; the time budget.
-- :mod:`~uavugv.planners.timeline`: :class:`MissionBuilder`, which turns
-  "drive", "fly", "recharge" into contiguous legs.
+- :mod:`~uavugv.planners.api`: :func:`~uavugv.planners.api.plan` and
+  :data:`~uavugv.planners.api.METHODS`, ``best``.
+- :mod:`~uavugv.planners.options`:
+  :class:`~uavugv.planners.options.PlannerOptions` and its groups (cover, tour,
+  sortie, leapfrog), loadable from TOML; the time budget.
+- :mod:`~uavugv.planners.timeline`:
+  :class:`~uavugv.planners.timeline.MissionBuilder`, which turns "drive",
+  "fly", "recharge" into contiguous legs.
 - :mod:`~uavugv.planners.paper`: the paper's framework (Alg. 1-3).
 - :mod:`~uavugv.planners.ugv_only`: the UGV-alone baseline.
 - :mod:`~uavugv.planners.leapfrog`: the split giant tour of ``best``.

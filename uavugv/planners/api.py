@@ -46,6 +46,7 @@ from .rendezvous import rendezvous
 from .teams import plan_fleet
 from .ugv_only import ugv_only
 
+#: The planning methods, as ``plan()`` and ``--method`` name them.
 METHODS = ("ugv-only", "paper-greedy", "paper-cp", "best")
 
 
@@ -74,10 +75,11 @@ def plan(
     uav, ugv
         The vehicles. Default ``UAV()``, ``UGV()`` (the paper's).
     options
-        Budgets and switches (:class:`PlannerOptions`); keyword
+        Budgets and switches
+        (:class:`~uavugv.planners.options.PlannerOptions`); keyword
         ``overrides`` replace single fields: ``plan(s, time_limit=30)``,
         ``plan(s, sortie_time_limit=0.5)``
-        (:meth:`PlannerOptions.with_overrides`).
+        (:meth:`~uavugv.planners.options.PlannerOptions.with_overrides`).
     uavs, ugvs, chargers
         A fleet of ``uavs`` copies of ``uav`` and ``ugvs`` of ``ugv``, each
         UGV with ``chargers`` chargers (:mod:`uavugv.planners.teams`).
@@ -94,14 +96,15 @@ def plan(
     -------
     Plan or FleetPlan
         A feasible plan, checked by :func:`uavugv.verify` in tests: a
-        :class:`Plan` for one UAV and one UGV, else a
+        :class:`~uavugv.model.mission.Plan` for one UAV and one UGV, else a
         :class:`~uavugv.model.fleet.FleetPlan`.
 
     Raises
     ------
     InputError
-        For an unknown method or bad options; :class:`InfeasibleError` if
-        the scenario cannot be served.
+        For an unknown method or bad options;
+        :class:`~uavugv.errors.InfeasibleError` if the scenario cannot be
+        served.
     """
     if method not in METHODS:
         raise InputError(

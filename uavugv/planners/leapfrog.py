@@ -143,8 +143,8 @@ def start_tour(ground: Ground, order, uav: UAV, ugv: UGV):
     """What every split-tour builder starts from.
 
     Returns the coordinates and sites of ``[depot, *order, depot]`` and a
-    :class:`MissionBuilder` whose UGV has already visited the points at
-    the depot.
+    :class:`~uavugv.planners.timeline.MissionBuilder` whose UGV has already
+    visited the points at the depot.
     """
     s = ground.scenario
     seq = [

@@ -140,7 +140,7 @@ def _moves_at(sol: Solution, i: int, near, can_drive):
 
 
 def improve(ctx: Context, sol: Solution, found, *, deadline: float):
-    """First-improvement local search over :func:`_moves_at`, scanning
+    """First-improvement local search over ``_moves_at``, scanning
     the tour's positions in turn, until a whole pass finds nothing or the
     evaluations are spent: ``options.max_evals``, fewer on big scenarios
     (``options.max_work`` over the number of entries); never past

@@ -48,8 +48,9 @@ def verify(data) -> Report:
     ----------
     data
         The parsed JSON of a plan file (``uavugv-plan/1`` or ``/2``), or a
-        :class:`Plan` or :class:`FleetPlan`. Malformed
-        contents give a report naming the problem, never an exception.
+        :class:`~uavugv.model.mission.Plan` or
+        :class:`~uavugv.model.fleet.FleetPlan`. Malformed contents give a
+        report naming the problem, never an exception.
     """
     if isinstance(data, FleetPlan):
         data = data.to_dict()

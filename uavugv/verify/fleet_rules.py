@@ -42,8 +42,9 @@ class FleetRecord:
     Attributes
     ----------
     uavs, ugvs
-        Vehicle id -> a :class:`PlanRecord` of that vehicle (a UAV's with
-        every UGV's timeline in ``ugvs``; a UGV's with no UAV legs).
+        Vehicle id -> a :class:`~uavugv.verify.record.PlanRecord` of that
+        vehicle (a UAV's with every UGV's timeline in ``ugvs``; a UGV's with no
+        UAV legs).
     chargers, carry
         Per UGV id, as the file gives them.
     fleet
