@@ -1,0 +1,398 @@
+"""Several UAVs fly one UAV's mission together, charging side by side.
+
+On one UGV, a UAV recharges only while the UGV stands, so a one-UAV
+mission is the UGV's drive plus its standing, and the standing is mostly
+the UAV's recharges. With ``c`` chargers, ``k`` UAVs can put back ``c``
+times the energy in the same standing. :func:`fly_together` takes a
+one-UAV mission (its UGV route, its rendezvous and its flights, as
+:func:`~uavugv.planners.api.plan` made it) and flies it with ``k`` UAVs:
+
+- the UGV drives the same route through the same points; it stands only
+  where a flight is launched or lands;
+- each flight (launched where the UGV stands, landing where the UGV will
+  be) is cut into up to ``k`` contiguous runs of its points, one per UAV,
+  all launched from the same place and landing at the same place; each
+  run is no longer than the flight (triangle inequality), so its fuel is
+  never more than the flight's; the cut minimises the latest of the UAVs'
+  charge-and-fly times (:func:`cut_flight`);
+- before launching, a UAV charges exactly what its run needs, on the
+  first free charger; the UAVs with no run ride or wait on board and top
+  up on a free charger while the UGV stands anyway (rate model);
+- the UGV leaves a place when every charge there is done and every UAV
+  landing there is on board.
+
+The result is a candidate of ``best`` for fleets: the verifier checks it,
+and the planner keeps it only where it is faster than the one-UAV plan.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..model.geometry import polyline_length
+from ..model.legs import Leg, Mode, Point
+from ..model.vehicles import UAV
+
+#: Times within this of each other are the same instant, s.
+_EPS = 1e-6
+#: Places within this of each other are the same place, m.
+_NEAR = 1e-3
+
+
+@dataclass(frozen=True)
+class Stand:
+    """A place on the UGV's route between two of its drives.
+
+    Attributes
+    ----------
+    at
+        Where, m.
+    arrival, departure
+        When the UGV arrived and left in the one-UAV mission, s.
+    visits
+        Points the UGV visits there (without driving).
+    """
+
+    at: Point
+    arrival: float
+    departure: float
+    visits: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class Flight:
+    """One flight of the one-UAV mission, anchored to the UGV's stands.
+
+    Attributes
+    ----------
+    launch, land
+        Indices of the stands it leaves from and lands at.
+    visits
+        The points it visits, in order.
+    """
+
+    launch: int
+    land: int
+    visits: tuple[int, ...]
+
+
+def _same(a, b) -> bool:
+    return abs(a[0] - b[0]) <= _NEAR and abs(a[1] - b[1]) <= _NEAR
+
+
+def route_of(ugv_legs) -> tuple[list[Stand], list[Leg]]:
+    """The UGV's drives and the stands between them (stand ``i`` is where
+    drive ``i`` starts; the last is where the route ends)."""
+    drives = [g for g in ugv_legs if g.mode == Mode.DRIVE]
+    places = [ugv_legs[0].start] + [d.end for d in drives]
+    arrivals = [ugv_legs[0].t0] + [d.t1 for d in drives]
+    departures = [d.t0 for d in drives] + [ugv_legs[-1].t1]
+    stands = []
+    for i, (at, t0, t1) in enumerate(zip(places, arrivals, departures)):
+        visits = tuple(
+            v
+            for g in ugv_legs
+            if g.mode == Mode.WAIT
+            and g.t0 >= t0 - _EPS
+            and g.t1 <= t1 + _EPS
+            and _same(g.start, at)
+            # A visit at the instant between two stands belongs to one.
+            and (i == 0 or g.t0 > arrivals[i - 1] + _EPS or g.t0 >= t0)
+            for v in g.visits
+        )
+        stands.append(Stand(at, t0, t1, visits))
+    return stands, drives
+
+
+def flights_of(uav_legs, stands: list[Stand]) -> list[Flight] | None:
+    """The flights anchored to stands, or ``None`` if some flight leaves
+    or lands where the UGV does not stand between two drives (the mission
+    then cannot be shared this way)."""
+    flights, last = [], 0
+    for leg in uav_legs:
+        if leg.mode != Mode.FLY:
+            continue
+        launch = next(
+            (
+                i
+                for i in range(last, len(stands))
+                if _same(stands[i].at, leg.start)
+                and stands[i].arrival <= leg.t0 + _EPS
+                and leg.t0 <= stands[i].departure + _EPS
+            ),
+            None,
+        )
+        if launch is None:
+            return None
+        land = next(
+            (
+                i
+                for i in range(launch, len(stands))
+                if _same(stands[i].at, leg.end)
+                and stands[i].departure >= leg.t1 - _EPS
+            ),
+            None,
+        )
+        if land is None:
+            return None
+        flights.append(Flight(launch, land, tuple(leg.visits)))
+        last = land
+    return flights
+
+
+def _run_path(start, end, coords) -> tuple[Point, ...]:
+    return (start, *coords, end)
+
+
+def cut_flight(
+    start: Point,
+    end: Point,
+    coords: np.ndarray,
+    uavs: list[UAV],
+    fuel: list[float],
+    drive: float = 0.0,
+) -> list[tuple[int, int]] | None:
+    """Cut a flight's points into contiguous runs, one per UAV (empty runs
+    allowed), minimising when the UGV can leave the landing place: each
+    UAV charges what its run needs, then flies it, while the UGV, once
+    every charge is done, drives there in ``drive`` s; so the cut
+    minimises the largest charge + max(``drive``, flight).
+
+    Parameters
+    ----------
+    start, end
+        Where the flight leaves and lands, m.
+    coords
+        (M, 2) coordinates of its points in visiting order, m.
+    uavs, fuel
+        The UAVs in the order runs are given, and their fuel now, J.
+    drive
+        The UGV's drive from the launch to the landing place, s.
+
+    Returns
+    -------
+    list of (first, stop) or None
+        Run ``i`` (UAV ``i``) visits ``coords[first:stop]``; ``None`` if
+        no cut lets every run fit its UAV's usable battery.
+    """
+    m, k = len(coords), len(uavs)
+    inf = float("inf")
+
+    def cost(i: int, a: int, b: int) -> float:
+        if a == b:
+            return 0.0
+        u = uavs[i]
+        length = polyline_length(_run_path(start, end, coords[a:b]))
+        energy = u.power * length / u.speed
+        if energy > u.usable_energy * (1 - 1e-9):
+            return inf
+        need = max(0.0, energy + u.reserve - fuel[i])
+        return u.recharge.duration(need) + max(drive, length / u.speed)
+
+    # best[i][b]: least latest time when UAVs 0..i-1 fly coords[:b].
+    best = [[inf] * (m + 1) for _ in range(k + 1)]
+    cut = [[0] * (m + 1) for _ in range(k + 1)]
+    best[0][0] = 0.0
+    for i in range(k):
+        for b in range(m + 1):
+            for a in range(b + 1):
+                if best[i][a] == inf:
+                    continue
+                t = max(best[i][a], cost(i, a, b))
+                if t < best[i + 1][b] - 1e-9:
+                    best[i + 1][b], cut[i + 1][b] = t, a
+    if best[k][m] == inf:
+        return None
+    runs, b = [], m
+    for i in range(k, 0, -1):
+        a = cut[i][b]
+        runs.append((a, b))
+        b = a
+    return runs[::-1]
+
+
+class _Replay:
+    """The shared mission as it is built: the UGV's legs and clock, the
+    UAVs' tracks, the stand the UGV is at."""
+
+    def __init__(self, stands, drives, uavs, chargers, ugv_id, depot):
+        from .squad import UavTrack
+
+        self.stands, self.drives = stands, drives
+        self.chargers, self.ugv_id, self.depot = chargers, ugv_id, depot
+        start = stands[0].arrival
+        self.tracks = [UavTrack(u, start, depot, u.capacity) for u in uavs]
+        self.ugv: list[Leg] = []
+        self.time, self.stand, self.since = start, 0, start
+        self.visited: set[int] = set()
+        self.boarded = False
+
+    def on(self, at) -> str | None:
+        """The UGV a UAV landed at ``at`` is on (none at the depot)."""
+        return None if _same(at, self.depot) else self.ugv_id
+
+    def leave_stand(self) -> None:
+        """Close the UGV's stand here: one wait from its arrival to now,
+        with the points it visits here, and every UAV on board."""
+        stand = self.stands[self.stand]
+        visits = () if self.stand in self.visited else stand.visits
+        self.visited.add(self.stand)
+        if self.time > self.since + _EPS or visits or self.boarded:
+            self.ugv.append(
+                Leg(Mode.WAIT, self.since, self.time, (stand.at,), visits)
+            )
+        self.boarded = False
+
+    def drive_to(self, target: int, riders) -> None:
+        """Drive on to stand ``target``; ``riders`` ride along."""
+        if target == self.stand:
+            return
+        self.leave_stand()
+        t0 = self.time
+        for r in riders:
+            r.wait_until(t0, self.on(r.at))
+        for i in range(self.stand, target):
+            if i > self.stand and self.stands[i].visits:
+                at = self.stands[i]
+                self.ugv.append(
+                    Leg(Mode.WAIT, self.time, self.time, (at.at,), at.visits)
+                )
+                self.visited.add(i)
+            d = self.drives[i]
+            t1 = self.time + (d.t1 - d.t0)
+            self.ugv.append(Leg(Mode.DRIVE, self.time, t1, d.path, d.visits))
+            self.time = t1
+        for r in riders:
+            r.ride(self.ugv, t0, self.time, self.ugv_id)
+        self.stand, self.since = target, self.time
+
+    def charge(self, track, start: float, energy: float) -> float:
+        """Put ``energy`` back into ``track`` from ``start``; the end."""
+        track.wait_until(start, self.on(track.at))
+        duration = track.uav.recharge.duration(energy)
+        if duration > 0:
+            t1 = track.time + duration
+            fuel1 = min(track.uav.capacity, track.fuel + energy)
+            if track.uav.recharge.model == "constant":
+                fuel1 = track.uav.capacity
+            track.legs.append(
+                Leg(
+                    Mode.RECHARGE,
+                    track.time,
+                    t1,
+                    (track.at,),
+                    (),
+                    track.fuel,
+                    fuel1,
+                    self.on(track.at),
+                )
+            )
+            track.time, track.fuel = t1, fuel1
+        return track.time
+
+
+def fly_together(
+    points: np.ndarray,
+    depot: Point,
+    uav_legs,
+    ugv_legs,
+    uavs: list[UAV],
+    chargers: int,
+    ugv_id: str,
+) -> tuple[list[tuple[Leg, ...]], tuple[Leg, ...]] | None:
+    """The one-UAV mission ``uav_legs``, ``ugv_legs`` flown by ``uavs``
+    sharing one UGV with ``chargers`` chargers (module docstring).
+
+    Returns
+    -------
+    tuple or None
+        Each UAV's legs and the UGV's legs; ``None`` where the mission's
+        flights are not anchored to the UGV's stands or a flight cannot
+        be cut to fit the UAVs.
+    """
+    stands, drives = route_of(ugv_legs)
+    last = stands[-1]
+    stands[-1] = Stand(last.at, last.arrival, float("inf"), last.visits)
+    flights = flights_of(uav_legs, stands)
+    if flights is None:
+        return None
+    stands[-1] = last
+    r = _Replay(stands, drives, uavs, chargers, ugv_id, depot)
+    for f in flights:
+        r.drive_to(f.launch, r.tracks)
+        if not _launch(r, f, points):
+            return None
+    r.drive_to(len(stands) - 1, r.tracks)
+    r.leave_stand()
+    end = r.time
+    for t in r.tracks:
+        t.wait_until(end, r.on(t.at))
+    return [tuple(t.legs) for t in r.tracks], tuple(r.ugv)
+
+
+def _launch(r: _Replay, f: Flight, points: np.ndarray) -> bool:
+    """Charge the UAVs at the UGV's stand, launch the flight's runs, take
+    the UGV to where they land and wait for them there."""
+    here, there = r.stands[f.launch].at, r.stands[f.land].at
+    coords = points[list(f.visits)]
+    fuel = [t.fuel for t in r.tracks]
+    drive = sum(d.t1 - d.t0 for d in r.drives[f.launch : f.land])
+    uavs = [t.uav for t in r.tracks]
+    runs = cut_flight(here, there, coords, uavs, fuel, drive)
+    if runs is None:
+        return False
+    arrived = r.time
+    free = [arrived] * r.chargers
+    flying = []
+    # Longest charge first, each on the charger free first.
+    jobs = []
+    for i, (a, b) in enumerate(runs):
+        if a == b:
+            continue
+        t = r.tracks[i]
+        path = _run_path(here, there, coords[a:b])
+        energy = t.uav.power * polyline_length(path) / t.uav.speed
+        need = max(0.0, energy + t.uav.reserve - t.fuel)
+        jobs.append((t.uav.recharge.duration(need), i, need, path, (a, b)))
+    for _, i, need, path, (a, b) in sorted(jobs, key=lambda j: -j[0]):
+        t = r.tracks[i]
+        ready = max(arrived, t.time)
+        j = min(range(r.chargers), key=lambda c: free[c])
+        start = max(ready, free[j])
+        if need > 0:
+            free[j] = r.charge(t, start, need)
+        else:
+            t.wait_until(ready, r.on(t.at))
+        t.fly(path, f.visits[a:b])
+        flying.append(i)
+    leave = max([arrived, *free])
+    riders = [t for i, t in enumerate(r.tracks) if i not in flying]
+    _top_up(r, riders, free, leave)
+    r.time = leave
+    for t in riders:
+        t.wait_until(leave, r.on(t.at))
+    r.drive_to(f.land, riders)
+    landed = max([r.time] + [r.tracks[i].time for i in flying])
+    for i in flying:
+        r.tracks[i].wait_until(r.time, r.on(there))
+    r.time = landed
+    for t in riders:
+        t.wait_until(landed, r.on(t.at))
+    r.boarded = True
+    return True
+
+
+def _top_up(r: _Replay, riders, free: list[float], leave: float) -> None:
+    """UAVs on board charge on free chargers while the UGV stands anyway
+    (rate model: a part charge; not past ``leave``)."""
+    for t in sorted(riders, key=lambda t: t.fuel):
+        if t.uav.recharge.model != "rate" or t.fuel >= t.uav.capacity:
+            continue
+        j = min(range(r.chargers), key=lambda c: free[c])
+        start = max(free[j], t.time)
+        room = t.uav.capacity - t.fuel
+        energy = min(room, t.uav.recharge.power * (leave - start))
+        if energy > 1.0:
+            free[j] = r.charge(t, start, energy)
