@@ -352,7 +352,10 @@ class TeamRecord:
         The point ids the team served.
     method
         How the team's mission was made (``squad``: the paper's mission
-        flown by several UAVs; otherwise a one-UAV method).
+        flown by several UAVs; ``best+depot``: helpers on the points near
+        the depot; ``best+together``, ``best+turns``: the one-UAV mission
+        flown by all, :mod:`uavugv.planners.pairs`; otherwise a one-UAV
+        method).
     mission_time
         When the team was back at the depot, s.
     """

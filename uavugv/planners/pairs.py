@@ -1,32 +1,30 @@
-"""Several UAVs fly one UAV's mission together, charging side by side.
+"""Several UAVs fly one UAV's mission, together or in turn.
 
-On one UGV, a UAV recharges only while the UGV stands, so a one-UAV
-mission is the UGV's drive plus its standing, and the standing is mostly
-the UAV's recharges. With ``c`` chargers, ``k`` UAVs can put back ``c``
-times the energy in the same standing. :func:`fly_together` takes a
-one-UAV mission (its UGV route, its rendezvous and its flights, as
-:func:`~uavugv.planners.api.plan` made it) and flies it with ``k`` UAVs:
+On one UGV a UAV recharges only while the UGV stands, so a one-UAV
+mission is the UGV's drive plus its standing, mostly the UAV's recharges.
+Both ways here keep the one-UAV mission's UGV route (its drives, the
+points it visits) and its flights (launched where the UGV stands, landing
+where it will be), and replay them stand by stand (:func:`replay`): the
+UGV stands only where UAVs launch or land, each UAV charges exactly what
+its next sortie needs on the first free charger, UAVs on board top up on
+a free charger while the UGV stands anyway, and the UGV leaves when every
+charge is done and every UAV landing there is on board.
 
-- the UGV drives the same route through the same points; it stands only
-  where a flight is launched or lands;
-- each flight (launched where the UGV stands, landing where the UGV will
-  be) is cut into up to ``k`` contiguous runs of its points, one per UAV,
-  all launched from the same place and landing at the same place; each
-  run is no longer than the flight (triangle inequality), so its fuel is
-  never more than the flight's; the cut minimises the latest of the UAVs'
-  charge-and-fly times (:func:`cut_flight`);
-- before launching, a UAV charges exactly what its run needs, on the
-  first free charger; the UAVs with no run ride or wait on board and top
-  up on a free charger while the UGV stands anyway (rate model);
-- the UGV leaves a place when every charge there is done and every UAV
-  landing there is on board.
+- :func:`fly_together`: each flight cut between the UAVs into contiguous
+  runs (:func:`cut_flight`), all launched and landing together; each run
+  is no longer than the flight (triangle inequality), and with ``c``
+  chargers ``c`` of them charge side by side.
+- :func:`fly_in_turn`: flight ``n`` by UAV ``n mod k``, landing where that
+  UAV is next needed, so each UAV has ``k`` UGV moves per flight and the
+  UGV stands for one UAV's charge at a time.
 
-The result is a candidate of ``best`` for fleets: the verifier checks it,
-and the planner keeps it only where it is faster than the one-UAV plan.
+Both are candidates of ``best`` for fleets; the planner keeps one only
+where it is faster than the one-UAV plan.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -293,95 +291,101 @@ class _Replay:
         return track.time
 
 
-def fly_together(
-    points: np.ndarray,
-    depot: Point,
-    uav_legs,
-    ugv_legs,
+@dataclass(frozen=True)
+class Sortie:
+    """One UAV's flight in the shared mission.
+
+    Attributes
+    ----------
+    uav
+        Which UAV (its index).
+    land
+        The stand it lands at.
+    visits, path
+        The points it visits and its path, m (from the UGV's stand to the
+        landing stand).
+    """
+
+    uav: int
+    land: int
+    visits: tuple[int, ...]
+    path: tuple[Point, ...]
+
+
+#: ``assign(flight, index, replay) -> sorties or None``: who flies a flight.
+Assign = Callable[[Flight, int, "_Replay"], "list[Sortie] | None"]
+
+
+def replay(
+    stands: list[Stand],
+    drives: list[Leg],
+    flights: list[Flight],
+    assign: Assign,
     uavs: list[UAV],
     chargers: int,
     ugv_id: str,
+    depot: Point,
 ) -> tuple[list[tuple[Leg, ...]], tuple[Leg, ...]] | None:
-    """The one-UAV mission ``uav_legs``, ``ugv_legs`` flown by ``uavs``
-    sharing one UGV with ``chargers`` chargers (module docstring).
+    """Drive the UGV's route stand by stand; at each stand the UAVs that
+    land there board, each flight launched there is flown by the sorties
+    ``assign`` gives (each UAV charging first what its sortie needs, on
+    the first free charger), and the UGV leaves when every charge is done
+    and every UAV landing there is on board.
 
     Returns
     -------
     tuple or None
-        Each UAV's legs and the UGV's legs; ``None`` where the mission's
-        flights are not anchored to the UGV's stands or a flight cannot
-        be cut to fit the UAVs.
+        Each UAV's legs and the UGV's legs; ``None`` if a sortie asks for
+        a UAV still in the air elsewhere or one is airborne at the end.
     """
-    stands, drives = route_of(ugv_legs)
-    last = stands[-1]
-    stands[-1] = Stand(last.at, last.arrival, float("inf"), last.visits)
-    flights = flights_of(uav_legs, stands)
-    if flights is None:
-        return None
-    stands[-1] = last
     r = _Replay(stands, drives, uavs, chargers, ugv_id, depot)
-    for f in flights:
-        r.drive_to(f.launch, r.tracks)
-        if not _launch(r, f, points):
-            return None
-    r.drive_to(len(stands) - 1, r.tracks)
+    by_launch: dict[int, list[int]] = {}
+    for n, f in enumerate(flights):
+        by_launch.setdefault(f.launch, []).append(n)
+    airborne: dict[int, Sortie] = {}
+    for s in range(len(stands)):
+        riders = [t for i, t in enumerate(r.tracks) if i not in airborne]
+        r.drive_to(s, riders)
+        arrived = r.time
+        free = [arrived] * chargers
+        for n in by_launch.get(s, []):
+            sorties = assign(flights[n], n, r)
+            if sorties is None:
+                return None
+            for so in sorties:
+                if so.uav in airborne and airborne[so.uav].land != s:
+                    return None
+                airborne.pop(so.uav, None)
+                _fly(r, so, free, arrived)
+                airborne[so.uav] = so
+        here = [u for u, so in airborne.items() if so.land == s]
+        leave = max([arrived, *free] + [r.tracks[u].time for u in here])
+        for u in here:
+            del airborne[u]
+            r.boarded = True
+        on_board = [t for i, t in enumerate(r.tracks) if i not in airborne]
+        _top_up(r, [t for t in on_board if t.time <= leave], free, leave)
+        r.time = leave
+        for t in on_board:
+            t.wait_until(leave, r.on(t.at))
+    if airborne:
+        return None
     r.leave_stand()
-    end = r.time
-    for t in r.tracks:
-        t.wait_until(end, r.on(t.at))
     return [tuple(t.legs) for t in r.tracks], tuple(r.ugv)
 
 
-def _launch(r: _Replay, f: Flight, points: np.ndarray) -> bool:
-    """Charge the UAVs at the UGV's stand, launch the flight's runs, take
-    the UGV to where they land and wait for them there."""
-    here, there = r.stands[f.launch].at, r.stands[f.land].at
-    coords = points[list(f.visits)]
-    fuel = [t.fuel for t in r.tracks]
-    drive = sum(d.t1 - d.t0 for d in r.drives[f.launch : f.land])
-    uavs = [t.uav for t in r.tracks]
-    runs = cut_flight(here, there, coords, uavs, fuel, drive)
-    if runs is None:
-        return False
-    arrived = r.time
-    free = [arrived] * r.chargers
-    flying = []
-    # Longest charge first, each on the charger free first.
-    jobs = []
-    for i, (a, b) in enumerate(runs):
-        if a == b:
-            continue
-        t = r.tracks[i]
-        path = _run_path(here, there, coords[a:b])
-        energy = t.uav.power * polyline_length(path) / t.uav.speed
-        need = max(0.0, energy + t.uav.reserve - t.fuel)
-        jobs.append((t.uav.recharge.duration(need), i, need, path, (a, b)))
-    for _, i, need, path, (a, b) in sorted(jobs, key=lambda j: -j[0]):
-        t = r.tracks[i]
-        ready = max(arrived, t.time)
+def _fly(r: _Replay, so: Sortie, free: list[float], arrived: float) -> None:
+    """Charge what the sortie needs on the first free charger, then fly."""
+    t = r.tracks[so.uav]
+    ready = max(arrived, t.time)
+    energy = t.uav.power * polyline_length(so.path) / t.uav.speed
+    need = max(0.0, energy + t.uav.reserve - t.fuel)
+    if need > 0:
         j = min(range(r.chargers), key=lambda c: free[c])
-        start = max(ready, free[j])
-        if need > 0:
-            free[j] = r.charge(t, start, need)
-        else:
-            t.wait_until(ready, r.on(t.at))
-        t.fly(path, f.visits[a:b])
-        flying.append(i)
-    leave = max([arrived, *free])
-    riders = [t for i, t in enumerate(r.tracks) if i not in flying]
-    _top_up(r, riders, free, leave)
-    r.time = leave
-    for t in riders:
-        t.wait_until(leave, r.on(t.at))
-    r.drive_to(f.land, riders)
-    landed = max([r.time] + [r.tracks[i].time for i in flying])
-    for i in flying:
-        r.tracks[i].wait_until(r.time, r.on(there))
-    r.time = landed
-    for t in riders:
-        t.wait_until(landed, r.on(t.at))
-    r.boarded = True
-    return True
+        free[j] = r.charge(t, max(ready, free[j]), need)
+    else:
+        t.wait_until(ready, r.on(t.at))
+    t.fly(so.path, so.visits)
 
 
 def _top_up(r: _Replay, riders, free: list[float], leave: float) -> None:
@@ -396,3 +400,99 @@ def _top_up(r: _Replay, riders, free: list[float], leave: float) -> None:
         energy = min(room, t.uav.recharge.power * (leave - start))
         if energy > 1.0:
             free[j] = r.charge(t, start, energy)
+
+
+def _anchored(uav_legs, ugv_legs):
+    stands, drives = route_of(ugv_legs)
+    last = stands[-1]
+    # The UAV may land at the route's end after the UGV has arrived.
+    stands[-1] = Stand(last.at, last.arrival, float("inf"), last.visits)
+    flights = flights_of(uav_legs, stands)
+    stands[-1] = last
+    return stands, drives, flights
+
+
+def fly_together(
+    points: np.ndarray,
+    depot: Point,
+    uav_legs,
+    ugv_legs,
+    uavs: list[UAV],
+    chargers: int,
+    ugv_id: str,
+) -> tuple[list[tuple[Leg, ...]], tuple[Leg, ...]] | None:
+    """The one-UAV mission ``uav_legs``, ``ugv_legs`` flown by ``uavs``
+    together: every flight cut between them (:func:`cut_flight`), all
+    launched from its stand and landing at its landing stand.
+
+    Returns
+    -------
+    tuple or None
+        Each UAV's legs and the UGV's legs; ``None`` where the mission's
+        flights are not anchored to the UGV's stands or a flight cannot
+        be cut to fit the UAVs.
+    """
+    stands, drives, flights = _anchored(uav_legs, ugv_legs)
+    if flights is None:
+        return None
+
+    def assign(f: Flight, _n: int, r: _Replay):
+        here, there = stands[f.launch].at, stands[f.land].at
+        coords = points[list(f.visits)]
+        drive = sum(d.t1 - d.t0 for d in drives[f.launch : f.land])
+        fuel = [t.fuel for t in r.tracks]
+        runs = cut_flight(here, there, coords, uavs, fuel, drive)
+        if runs is None:
+            return None
+        return [
+            Sortie(
+                i,
+                f.land,
+                f.visits[a:b],
+                _run_path(here, there, coords[a:b]),
+            )
+            for i, (a, b) in enumerate(runs)
+            if a < b
+        ]
+
+    return replay(
+        stands, drives, flights, assign, uavs, chargers, ugv_id, depot
+    )
+
+
+def fly_in_turn(
+    points: np.ndarray,
+    depot: Point,
+    uav_legs,
+    ugv_legs,
+    uavs: list[UAV],
+    chargers: int,
+    ugv_id: str,
+) -> tuple[list[tuple[Leg, ...]], tuple[Leg, ...]] | None:
+    """The flights of a one-UAV mission flown by ``uavs`` in turn: flight
+    ``n`` by UAV ``n mod k``, which lands, not where the one UAV landed,
+    but where it is next needed (where flight ``n + k`` is launched) if
+    its battery reaches that far, else as far along the UGV's route as it
+    does. Each UAV then has ``k`` of the UGV's moves for each flight: the
+    mission to share is one planned for a UAV ``k`` times as fast.
+    """
+    stands, drives, flights = _anchored(uav_legs, ugv_legs)
+    if flights is None:
+        return None
+    k = len(uavs)
+
+    def assign(f: Flight, n: int, r: _Replay):
+        u = uavs[n % k]
+        here = stands[f.launch].at
+        coords = [tuple(map(float, p)) for p in points[list(f.visits)]]
+        nxt = flights[n + k].launch if n + k < len(flights) else f.land
+        for land in range(max(nxt, f.land), f.land - 1, -1):
+            path = (here, *coords, stands[land].at)
+            energy = u.power * polyline_length(path) / u.speed
+            if energy <= u.usable_energy * (1 - 1e-9):
+                return [Sortie(n % k, land, f.visits, path)]
+        return None
+
+    return replay(
+        stands, drives, flights, assign, uavs, chargers, ugv_id, depot
+    )

@@ -41,7 +41,7 @@ from ..model.mission import Plan
 from ..model.records import FleetDetails, PaperDetails, TeamRecord
 from ..model.scenario import Scenario
 from ..solvers.bounds import mission_lower_bound
-from .pairs import fly_together
+from .pairs import fly_in_turn, fly_together
 from .squad import depot_sorties, paper_squad, planning_uav
 
 #: Rotations of the sector cuts tried when dividing the points.
@@ -235,9 +235,7 @@ def _plan_team(
         )
     several = len(team.uavs) > 1
     if several and method == "best" and options:
-        shared = _paired(one, fleet, team, ids)
-        if shared is not None:
-            options.append(shared)
+        options += _shared(one, fleet, team, ids)
     if (
         several
         and method != "ugv-only"
@@ -348,31 +346,38 @@ def _squad(sub, fleet, team, method, plan_one, plan_args, ids):
     return legs, record, list(details.stops), None
 
 
-def _paired(one: Plan, fleet, team: Team, ids):
-    """The one-UAV plan flown by all the team's UAVs, each flight cut
-    between them and charged side by side
-    (:func:`~uavugv.planners.pairs.fly_together`), or ``None``."""
+def _shared(one: Plan, fleet, team: Team, ids) -> list:
+    """The one-UAV plan flown by all the team's UAVs, together (each
+    flight cut between them, charged side by side) and in turn (each
+    flight by the next UAV, landing where it is next needed): the ways
+    of :mod:`uavugv.planners.pairs` that fit."""
     ugv_id = fleet.ugv_ids[team.ugv]
     depot = (float(one.scenario.depot[0]), float(one.scenario.depot[1]))
-    shared = fly_together(
-        one.scenario.points,
-        depot,
-        one.uav_legs,
-        one.ugv_legs,
-        [fleet.uavs[i] for i in team.uavs],
-        fleet.chargers[team.ugv],
-        ugv_id,
-    )
-    if shared is None:
-        return None
-    uav_legs, ugv_legs = shared
-    legs = {ugv_id: _renumber(ugv_legs, ids)}
-    for i, own in zip(team.uavs, uav_legs):
-        legs[fleet.uav_ids[i]] = _renumber(own, ids)
-    end = max(leg[-1].t1 for leg in legs.values() if leg)
     uavs = tuple(fleet.uav_ids[i] for i in team.uavs)
-    record = TeamRecord(ugv_id, uavs, tuple(ids), "best+pairs", end)
-    return legs, record, list(one.stops), one.scenario.road
+    out = []
+    for how, share in (
+        ("best+together", fly_together),
+        ("best+turns", fly_in_turn),
+    ):
+        shared = share(
+            one.scenario.points,
+            depot,
+            one.uav_legs,
+            one.ugv_legs,
+            [fleet.uavs[i] for i in team.uavs],
+            fleet.chargers[team.ugv],
+            ugv_id,
+        )
+        if shared is None:
+            continue
+        uav_legs, ugv_legs = shared
+        legs = {ugv_id: _renumber(ugv_legs, ids)}
+        for i, own in zip(team.uavs, uav_legs):
+            legs[fleet.uav_ids[i]] = _renumber(own, ids)
+        end = max(leg[-1].t1 for leg in legs.values() if leg)
+        record = TeamRecord(ugv_id, uavs, tuple(ids), how, end)
+        out.append((legs, record, list(one.stops), one.scenario.road))
+    return out
 
 
 def _from_one(one: Plan, fleet, team: Team, lead, ids, how: str):
