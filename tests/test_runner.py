@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import pytest
 
+import uavugv.experiments.runner as runner
 from uavugv.experiments.reproduce import build_tasks
 from uavugv.experiments.runner import keep_result, run_task, work_of
 
@@ -45,3 +47,37 @@ def test_the_client_writes_what_the_worker_returns(tasks):
     keep_result(road_b, answer)
     written = "plan_path" if "plan" in answer else "refused_path"
     assert Path(road_b[written]).exists()
+
+
+#: Where the first local worker to start a task notes that it died.
+_DIED = {"marker": None}
+
+
+def _dies_once(work):
+    """``run_task``, except that the first process to call it dies."""
+    marker = Path(_DIED["marker"])
+    try:
+        marker.touch(exist_ok=False)
+    except FileExistsError:
+        return run_task(work)
+    os._exit(1)
+
+
+def test_a_local_worker_that_dies_loses_no_plan(tasks, tmp_path, monkeypatch):
+    """A local process killed mid-run breaks its pool: a new pool plans
+    the unfinished tasks and every plan is still written and verified."""
+    fresh = [
+        {**t, "plan_path": tmp_path / f"{k}.json",
+         "refused_path": tmp_path / f"{k}.refused.json"}
+        for k, t in enumerate(tasks)
+    ]  # fmt: skip
+    _DIED["marker"] = str(tmp_path / "died")
+    monkeypatch.setattr(runner, "run_task", _dies_once)
+    rows = runner.run_tasks(fresh, jobs=2, progress=False)
+    assert (tmp_path / "died").exists(), "no worker died: the test is void"
+    assert len(rows) == len(fresh)
+    for task, row in zip(fresh, rows):
+        assert not row.get("reason", "").startswith("A process"), row
+        written = task["plan_path" if row["feasible"] else "refused_path"]
+        assert Path(written).exists()
+        assert row["valid"] or not row["feasible"]

@@ -120,3 +120,25 @@ def test_a_broken_cross_reference_fails_the_build(tmp_path):
     bad = _sphinx(src, src, tmp_path / "bad")
     assert bad.returncode != 0
     assert "uavugv.no_such" in bad.stderr
+
+
+def test_every_module_has_its_place_in_the_api_reference():
+    """A new module cannot be left out of the API page (the command-line
+    modules are documented by the command-line page instead)."""
+    import pkgutil
+
+    import uavugv
+
+    listed = set(
+        re.findall(
+            r"automodule:: ([\w.]+)", (ROOT / "docs" / "api.md").read_text()
+        )
+    )
+    modules = {"uavugv"} | {
+        m.name
+        for m in pkgutil.walk_packages(uavugv.__path__, "uavugv.")
+        if not m.name.rsplit(".", 1)[-1].startswith("_")
+        and not m.name.startswith("uavugv.cli")
+    }
+    assert modules - listed == set()
+    assert listed - modules == set()

@@ -14,6 +14,7 @@ from __future__ import annotations
 import sys
 import time
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 from ..errors import InfeasibleError, InputError
@@ -268,25 +269,63 @@ def run_tasks(tasks, *, jobs: int = 2, executor=None, progress=True):
                 if progress:
                     bar.advance()
         else:
-            futures = {
-                pool.submit(run_task, work_of(tasks[k])): k for k in todo
-            }
-            for future in as_completed(futures):
-                k = futures[future]
-                try:
-                    rows[k] = keep_result(tasks[k], future.result())
-                except Exception as exc:
-                    # Kept failing (on Dask, after its retries): reported
-                    # in the results, and the run goes on.
-                    rows[k] = _failed_row(tasks[k], exc)
-                if progress:
-                    bar.advance()
+            renew = (
+                (lambda: _executor(None, jobs)[0]) if owned is True else None
+            )
+            pool = _run_pooled(
+                pool,
+                renew,
+                tasks,
+                todo,
+                rows,
+                bar.advance if progress else None,
+            )
     finally:
         if owned is True:
             pool.shutdown()
         elif owned:
             owned.close()
     return [rows[k] for k in range(len(tasks))]
+
+
+#: How often a task is started on local processes whose worker died
+#: before it is reported as failed.
+LOCAL_TRIES = 3
+
+
+def _run_pooled(pool, renew, tasks, todo, rows, advance):
+    """Run ``todo`` on ``pool``, each result kept as it arrives; returns
+    the pool in use at the end.
+
+    A task that raises is reported in the results and the run goes on (on
+    Dask after its retries). A local process that dies breaks the whole
+    pool: ``renew`` then starts a new one and the unfinished tasks are
+    started again, up to :data:`LOCAL_TRIES` times each.
+    """
+    tries = dict.fromkeys(todo, 0)
+    while todo:
+        futures = {pool.submit(run_task, work_of(tasks[k])): k for k in todo}
+        for k in todo:
+            tries[k] += 1
+        broken = []
+        for future in as_completed(futures):
+            k = futures[future]
+            try:
+                rows[k] = keep_result(tasks[k], future.result())
+            except BrokenProcessPool as exc:
+                if renew is not None and tries[k] < LOCAL_TRIES:
+                    broken.append(k)
+                    continue
+                rows[k] = _failed_row(tasks[k], exc)
+            except Exception as exc:
+                rows[k] = _failed_row(tasks[k], exc)
+            if advance:
+                advance()
+        todo = broken
+        if todo:
+            pool.shutdown(wait=False)
+            pool = renew()
+    return pool
 
 
 def check_run(suites, scales, methods, count: int) -> None:
