@@ -87,19 +87,22 @@ def route_of(ugv_legs) -> tuple[list[Stand], list[Leg]]:
     places = [ugv_legs[0].start] + [d.end for d in drives]
     arrivals = [ugv_legs[0].t0] + [d.t1 for d in drives]
     departures = [d.t0 for d in drives] + [ugv_legs[-1].t1]
-    stands = []
-    for i, (at, t0, t1) in enumerate(zip(places, arrivals, departures)):
-        visits = tuple(
-            v
-            for g in ugv_legs
+    stands, taken = [], set()
+    for at, t0, t1 in zip(places, arrivals, departures):
+        # Each of the UGV's visits without driving, at the first stand
+        # that holds it.
+        mine = [
+            n
+            for n, g in enumerate(ugv_legs)
             if g.mode == Mode.WAIT
-            and g.t0 >= t0 - _EPS
+            and n not in taken
+            and g.visits
+            and t0 - _EPS <= g.t0
             and g.t1 <= t1 + _EPS
             and _same(g.start, at)
-            # A visit at the instant between two stands belongs to one.
-            and (i == 0 or g.t0 > arrivals[i - 1] + _EPS or g.t0 >= t0)
-            for v in g.visits
-        )
+        ]
+        taken.update(mine)
+        visits = tuple(v for n in mine for v in ugv_legs[n].visits)
         stands.append(Stand(at, t0, t1, visits))
     return stands, drives
 
