@@ -119,13 +119,15 @@ def test_shared_missions_verify_and_visit_every_point(one, how, k, chargers):
     assert visits == set(range(one.scenario.n_points))
 
 
-def test_two_uavs_on_two_chargers_beat_one_on_a_free_scenario():
-    """`best` for 2 UAVs and 2 chargers is valid, never slower than one
-    UAV, and here faster, by a shared mission."""
+def test_best_for_two_uavs_is_at_least_as_fast_as_their_shared_mission():
+    """`best` for 2 UAVs and 2 chargers is valid and no slower than one
+    UAV or than that UAV's mission flown together, which is faster here
+    (budgets generous enough that no time limit binds, so the fleet's
+    one-UAV plan is the same plan)."""
     scenario = uavugv.free_scenario("small", 20, seed=5)
-    single = uavugv.plan(scenario, "best", time_limit=8)
-    pair = uavugv.plan(scenario, "best", time_limit=8, uavs=2, chargers=2)
+    single = uavugv.plan(scenario, "best", time_limit=60)
+    together = _fleet_plan(single, fly_together, 2, 2)
+    pair = uavugv.plan(scenario, "best", time_limit=60, uavs=2, chargers=2)
     assert uavugv.verify(pair).ok, str(uavugv.verify(pair))
-    assert pair.mission_time < single.mission_time - 1.0
-    (team,) = pair.info.details.teams
-    assert team.method in ("best+together", "best+turns")
+    assert together.mission_time < single.mission_time - 1.0
+    assert pair.mission_time <= together.mission_time + 1e-6

@@ -143,10 +143,6 @@ def flights_of(uav_legs, stands: list[Stand]) -> list[Flight] | None:
     return flights
 
 
-def _run_path(start, end, coords) -> tuple[Point, ...]:
-    return (start, *coords, end)
-
-
 def cut_flight(
     start: Point,
     end: Point,
@@ -185,7 +181,7 @@ def cut_flight(
         if a == b:
             return 0.0
         u = uavs[i]
-        length = polyline_length(_run_path(start, end, coords[a:b]))
+        length = polyline_length((start, *coords[a:b], end))
         energy = u.power * length / u.speed
         if energy > u.usable_energy * (1 - 1e-9):
             return inf
@@ -214,7 +210,7 @@ def cut_flight(
     return runs[::-1]
 
 
-class _Replay:
+class Replay:
     """The shared mission as it is built: the UGV's legs and clock, the
     UAVs' tracks, the stand the UGV is at."""
 
@@ -316,7 +312,7 @@ class Sortie:
 
 
 #: ``assign(flight, index, replay) -> sorties or None``: who flies a flight.
-Assign = Callable[[Flight, int, "_Replay"], "list[Sortie] | None"]
+Assign = Callable[[Flight, int, "Replay"], "list[Sortie] | None"]
 
 
 def replay(
@@ -341,7 +337,7 @@ def replay(
         Each UAV's legs and the UGV's legs; ``None`` if a sortie asks for
         a UAV still in the air elsewhere or one is airborne at the end.
     """
-    r = _Replay(stands, drives, uavs, chargers, ugv_id, depot)
+    r = Replay(stands, drives, uavs, chargers, ugv_id, depot)
     by_launch: dict[int, list[int]] = {}
     for n, f in enumerate(flights):
         by_launch.setdefault(f.launch, []).append(n)
@@ -377,7 +373,7 @@ def replay(
     return [tuple(t.legs) for t in r.tracks], tuple(r.ugv)
 
 
-def _fly(r: _Replay, so: Sortie, free: list[float], arrived: float) -> None:
+def _fly(r: Replay, so: Sortie, free: list[float], arrived: float) -> None:
     """Charge what the sortie needs on the first free charger, then fly."""
     t = r.tracks[so.uav]
     ready = max(arrived, t.time)
@@ -391,7 +387,7 @@ def _fly(r: _Replay, so: Sortie, free: list[float], arrived: float) -> None:
     t.fly(so.path, so.visits)
 
 
-def _top_up(r: _Replay, riders, free: list[float], leave: float) -> None:
+def _top_up(r: Replay, riders, free: list[float], leave: float) -> None:
     """UAVs on board charge on free chargers while the UGV stands anyway
     (rate model: a part charge; not past ``leave``)."""
     for t in sorted(riders, key=lambda t: t.fuel):
@@ -439,7 +435,7 @@ def fly_together(
     if flights is None:
         return None
 
-    def assign(f: Flight, _n: int, r: _Replay):
+    def assign(f: Flight, _n: int, r: Replay):
         here, there = stands[f.launch].at, stands[f.land].at
         coords = points[list(f.visits)]
         drive = sum(d.t1 - d.t0 for d in drives[f.launch : f.land])
@@ -452,7 +448,7 @@ def fly_together(
                 i,
                 f.land,
                 f.visits[a:b],
-                _run_path(here, there, coords[a:b]),
+                (here, *coords[a:b], there),
             )
             for i, (a, b) in enumerate(runs)
             if a < b
@@ -484,7 +480,7 @@ def fly_in_turn(
         return None
     k = len(uavs)
 
-    def assign(f: Flight, n: int, r: _Replay):
+    def assign(f: Flight, n: int, r: Replay):
         u = uavs[n % k]
         here = stands[f.launch].at
         coords = [tuple(map(float, p)) for p in points[list(f.visits)]]
