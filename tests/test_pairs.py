@@ -79,7 +79,7 @@ SCENARIOS = {
 @pytest.fixture(scope="module", params=sorted(SCENARIOS))
 def one(request):
     """A one-UAV `best` mission to share."""
-    return uavugv.plan(SCENARIOS[request.param](), "best", time_limit=8)
+    return uavugv.plan(SCENARIOS[request.param](), "best", time_limit=60)
 
 
 def _fleet_plan(one, share, k, chargers):
@@ -107,7 +107,7 @@ def test_one_uav_replayed_together_is_the_same_mission(one):
 
 
 @pytest.mark.parametrize("how", sorted(SHARES))
-@pytest.mark.parametrize("k, chargers", [(2, 1), (2, 2), (3, 2)])
+@pytest.mark.parametrize("k, chargers", [(2, 1), (2, 2), (3, 2), (4, 1)])
 def test_shared_missions_verify_and_visit_every_point(one, how, k, chargers):
     shared = _fleet_plan(one, SHARES[how], k, chargers)
     if shared is None:

@@ -352,9 +352,12 @@ def replay(
             if sorties is None:
                 return None
             for so in sorties:
-                if so.uav in airborne and airborne[so.uav].land != s:
-                    return None
-                airborne.pop(so.uav, None)
+                if so.uav in airborne:
+                    if airborne[so.uav].land != s:
+                        return None
+                    # Landed here and off again: the UGV stood here.
+                    del airborne[so.uav]
+                    r.boarded = True
                 _fly(r, so, free, arrived)
                 airborne[so.uav] = so
         here = [u for u, so in airborne.items() if so.land == s]
