@@ -156,6 +156,7 @@ def test_fleets_get_their_own_files_and_table(tmp_path):
     assert (out / rows[1]["plan"]).exists()
     text = (out / "results.md").read_text()
     assert "| free | small | paper-cp | 2x1c2 | 1 |" in text
+    assert text.startswith("# Benchmark results (2 plans)"), "every row"
     # A rerun reads the fleet plan back instead of planning it again.
     again = reproduce(
         suites=("free",),

@@ -194,7 +194,7 @@ def write_reports(
     fleet_rows = [r for r in rows if r.get("fleet", SINGLE) != SINGLE]
     rows = [r for r in rows if r.get("fleet", SINGLE) == SINGLE]
     text = [
-        f"# Benchmark results ({len(rows)} plans)\n",
+        f"# Benchmark results ({len(rows) + len(fleet_rows)} plans)\n",
         "Written by `uavugv reproduce`. Improvement % is over `ugv-only` on "
         "the same scenario (positive: shorter, or less energy).\n",
         "## Mean improvements, free suite, next to the paper's (CP)\n",
