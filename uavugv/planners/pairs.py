@@ -33,10 +33,8 @@ from ..model.geometry import polyline_length
 from ..model.legs import Leg, Mode, Point
 from ..model.vehicles import UAV
 
-#: Times within this of each other are the same instant, s.
-_EPS = 1e-6
-#: Places within this of each other are the same place, m.
-_NEAR = 1e-3
+#: Times (s) and places (m) within these of each other are the same.
+_EPS, _NEAR = 1e-6, 1e-3
 
 
 @dataclass(frozen=True)
@@ -204,10 +202,9 @@ def cut_flight(
         return None
     runs, b = [], m
     for i in range(k, 0, -1):
-        a = cut[i][b]
-        runs.append((a, b))
-        b = a
-    return runs[::-1]
+        runs.insert(0, (cut[i][b], b))
+        b = cut[i][b]
+    return runs
 
 
 class Replay:
@@ -404,14 +401,22 @@ def _top_up(r: Replay, riders, free: list[float], leave: float) -> None:
             free[j] = r.charge(t, start, energy)
 
 
-def _anchored(uav_legs, ugv_legs):
+def _share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot):
+    """Anchor the one-UAV mission's flights to the UGV's stands and
+    replay it with ``who_flies(stands, drives, flights)`` as ``assign``
+    (``None`` if a flight is not anchored)."""
     stands, drives = route_of(ugv_legs)
     last = stands[-1]
     # The UAV may land at the route's end after the UGV has arrived.
     stands[-1] = Stand(last.at, last.arrival, float("inf"), last.visits)
     flights = flights_of(uav_legs, stands)
     stands[-1] = last
-    return stands, drives, flights
+    if flights is None:
+        return None
+    assign = who_flies(stands, drives, flights)
+    return replay(
+        stands, drives, flights, assign, uavs, chargers, ugv_id, depot
+    )
 
 
 def fly_together(
@@ -434,32 +439,27 @@ def fly_together(
         flights are not anchored to the UGV's stands or a flight cannot
         be cut to fit the UAVs.
     """
-    stands, drives, flights = _anchored(uav_legs, ugv_legs)
-    if flights is None:
+
+    def who_flies(stands, drives, flights) -> Assign:
+        return lambda f, _n, r: _cut(points, uavs, stands, drives, f, r)
+
+    return _share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot)
+
+
+def _cut(points, uavs, stands, drives, f: Flight, r: Replay):
+    """The sorties of flight ``f`` flown together: its cut runs."""
+    here, there = stands[f.launch].at, stands[f.land].at
+    coords = points[list(f.visits)]
+    drive = sum(d.t1 - d.t0 for d in drives[f.launch : f.land])
+    fuel = [t.fuel for t in r.tracks]
+    runs = cut_flight(here, there, coords, uavs, fuel, drive)
+    if runs is None:
         return None
-
-    def assign(f: Flight, _n: int, r: Replay):
-        here, there = stands[f.launch].at, stands[f.land].at
-        coords = points[list(f.visits)]
-        drive = sum(d.t1 - d.t0 for d in drives[f.launch : f.land])
-        fuel = [t.fuel for t in r.tracks]
-        runs = cut_flight(here, there, coords, uavs, fuel, drive)
-        if runs is None:
-            return None
-        return [
-            Sortie(
-                i,
-                f.land,
-                f.visits[a:b],
-                (here, *coords[a:b], there),
-            )
-            for i, (a, b) in enumerate(runs)
-            if a < b
-        ]
-
-    return replay(
-        stands, drives, flights, assign, uavs, chargers, ugv_id, depot
-    )
+    return [
+        Sortie(i, f.land, f.visits[a:b], (here, *coords[a:b], there))
+        for i, (a, b) in enumerate(runs)
+        if a < b
+    ]
 
 
 def fly_in_turn(
@@ -478,23 +478,23 @@ def fly_in_turn(
     does. Each UAV then has ``k`` of the UGV's moves for each flight: the
     mission to share is one planned for a UAV ``k`` times as fast.
     """
-    stands, drives, flights = _anchored(uav_legs, ugv_legs)
-    if flights is None:
-        return None
+
+    def who_flies(stands, drives, flights) -> Assign:
+        return lambda f, n, r: _next_uav(points, uavs, stands, flights, f, n)
+
+    return _share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot)
+
+
+def _next_uav(points, uavs, stands, flights, f: Flight, n: int):
+    """The sortie of flight ``n`` flown in turn, by UAV ``n mod k``."""
     k = len(uavs)
-
-    def assign(f: Flight, n: int, r: Replay):
-        u = uavs[n % k]
-        here = stands[f.launch].at
-        coords = [tuple(map(float, p)) for p in points[list(f.visits)]]
-        nxt = flights[n + k].launch if n + k < len(flights) else f.land
-        for land in range(max(nxt, f.land), f.land - 1, -1):
-            path = (here, *coords, stands[land].at)
-            energy = u.power * polyline_length(path) / u.speed
-            if energy <= u.usable_energy * (1 - 1e-9):
-                return [Sortie(n % k, land, f.visits, path)]
-        return None
-
-    return replay(
-        stands, drives, flights, assign, uavs, chargers, ugv_id, depot
-    )
+    u = uavs[n % k]
+    here = stands[f.launch].at
+    coords = [tuple(map(float, p)) for p in points[list(f.visits)]]
+    nxt = flights[n + k].launch if n + k < len(flights) else f.land
+    for land in range(max(nxt, f.land), f.land - 1, -1):
+        path = (here, *coords, stands[land].at)
+        energy = u.power * polyline_length(path) / u.speed
+        if energy <= u.usable_energy * (1 - 1e-9):
+            return [Sortie(n % k, land, f.visits, path)]
+    return None
