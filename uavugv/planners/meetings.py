@@ -199,6 +199,19 @@ def _chains(e: Entries, kind: int, hop):
     return cum, nxt, prv
 
 
+def _hops(nxt, prv, hop, n):
+    """(out, into): ``out[k]`` the hop from entry k to the next entry of a
+    chain after it (``nxt[k + 1]``), ``into[k]`` from the last one before
+    it (``prv[k - 1]``) to k; 0 where there is none."""
+    out, into = [0.0] * n, [0.0] * n
+    for k in range(n):
+        if k + 1 < n and nxt[k + 1] < n:
+            out[k] = hop(k, nxt[k + 1])
+        if k > 0 and prv[k - 1] >= 0:
+            into[k] = hop(prv[k - 1], k)
+    return out, into
+
+
 def _first_change(a: Entries, b: Entries) -> int:
     """The first entry position where ``a`` and ``b`` differ."""
     n = min(len(a.site), len(b.site))
@@ -247,6 +260,10 @@ def split(ctx: Context, e: Entries, base=None):
 
     cum_a, next_a, prev_a = _chains(e, UAV_POINT, flown)
     cum_g, next_g, prev_g = _chains(e, UGV_POINT, gd)
+    # The hops from each entry to the next point of a kind and from the
+    # last one before it, once, not once per leg.
+    out_a, in_a = _hops(next_a, prev_a, flown, n)
+    out_g, in_g = _hops(next_g, prev_g, gd, n)
     # Plain numbers in the hot loop (properties evaluate polynomials).
     power, v_a, v_g = uav.power, uav.speed, ctx.ugv.speed
     reserve, capacity = uav.reserve, uav.capacity
@@ -269,6 +286,7 @@ def split(ctx: Context, e: Entries, base=None):
     for jj in range(first, len(rendezvous)):
         j = rendezvous[jj]
         la, lg = prev_a[j - 1], prev_g[j - 1]
+        end_a, end_g = cum_a[la] + in_a[j], cum_g[lg] + in_g[j]
         labels = []
         for ii in range(jj - 1, -1, -1):
             i = rendezvous[ii]
@@ -276,10 +294,8 @@ def split(ctx: Context, e: Entries, base=None):
                 break
             fa = next_a[i + 1]
             has_a = fa < j
-            if has_a:
-                chain = cum_a[la] - cum_a[fa]
-                if chain > reach:
-                    break
+            if has_a and cum_a[la] - cum_a[fa] > reach:
+                break
             here = front.get(i)
             if here is None:
                 continue
@@ -291,14 +307,11 @@ def split(ctx: Context, e: Entries, base=None):
                 drive = gd(i, j) / v_g
                 labels += [(lab[0] + drive, lab[1], i, lab) for lab in here]
                 continue
-            fly = (flown(i, fa) + chain + flown(la, j)) / v_a
+            fly = (out_a[i] - cum_a[fa] + end_a) / v_a
             need = power * fly
             if need > cap:
                 continue
-            if has_g:
-                d = gd(i, fg) + cum_g[lg] - cum_g[fg] + gd(lg, j)
-            else:
-                d = gd(i, j)
+            d = out_g[i] - cum_g[fg] + end_g if has_g else gd(i, j)
             busy = max(d / v_g, fly)
             for lab in here:
                 t, fuel = lab[0], lab[1]

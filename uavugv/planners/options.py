@@ -184,12 +184,13 @@ class RendezvousOptions:
     keep_labels
         Non-dominated labels kept per rendezvous. Default 8.
     max_evals
-        Split evaluations the local search may spend (a count, so plans
-        are deterministic). Default 6000.
+        Split evaluations the search may spend, local search and ruin and
+        recreate together (a count, so plans are deterministic). Default
+        15 000.
     max_work
         A cap on evaluations times entries (each evaluation costs about
         its number of entries): big scenarios get fewer evaluations, so
-        that a plan stays within about a minute. Default 400 000.
+        that a plan stays within about a minute. Default 4 000 000.
     neighbours
         Nearest points next to which a run of points may move. Default 8.
     free_meets
@@ -201,10 +202,10 @@ class RendezvousOptions:
     max_sites: int = 600
     window: int = 60
     keep_labels: int = 8
-    max_evals: int = 6000
-    max_work: int = 400_000
+    max_evals: int = 15_000
+    max_work: int = 4_000_000
     neighbours: int = 8
-    free_meets: bool = False
+    free_meets: bool = True
 
     def __post_init__(self) -> None:
         _positive("rendezvous", "split_spacing", self.split_spacing)

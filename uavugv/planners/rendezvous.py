@@ -9,8 +9,9 @@ its road; in free terrain anywhere). The tour is read as a sequence of
 consecutive points of which at least one is the UAV's a *meeting place*:
 on a road, the node of the road split every ``split_spacing`` metres where
 landing costs the UAV the least detour; in free terrain, with
-``free_meets`` on, a point of the UAV's straight flight near a smoothed
-tour (off by default, the points themselves being meeting places there).
+``free_meets`` on (the default), also a point of the UAV's straight
+flight near a smoothed tour (the points themselves are meeting places
+there as well).
 
 An exact label-setting programme (:func:`~uavugv.planners.meetings.split`)
 then cuts the entries into legs between two entries where the UGV can
@@ -21,17 +22,23 @@ the start of a leg (only what the leg lacks, the UGV standing by). Labels
 are (time, fuel) pairs, so the programme's cost is exactly the mission
 time of the plan :func:`build` makes.
 
-A first-improvement local search (:func:`improve`) hands on-road points
-between the vehicles, moves runs of 1-3 points (Or-opt) and reverses
-stretches (2-opt), judged by the split, for a fixed number of evaluations
-(a count, so plans are deterministic; the time budget only caps it). It
-starts from the best of leapfrog's tour (when given), the shortest flown
-tour and, on roads, the UGV's road tour with the UAV's points inserted.
+A local search (:func:`improve`) hands on-road points between the
+vehicles, moves runs of 1-3 points (Or-opt) and reverses stretches
+(2-opt), judged by the split, until no move shortens the mission; then
+rounds of ruin and recreate (remove a few neighbouring points, put each
+back where the split finds it cheapest, on the vehicle it finds cheapest,
+and descend again) keep the shorter mission, for a fixed number of
+evaluations (a count and a seeded random draw, so plans are
+deterministic; the time budget only caps it). It starts from the best of
+leapfrog's tour (when given), the shortest flown tour and, on roads, the
+UGV's road tour with the UAV's points inserted.
 """
 
 from __future__ import annotations
 
+import random
 import time
+from collections import deque
 from itertools import pairwise
 
 import numpy as np
@@ -139,33 +146,140 @@ def _moves_at(sol: Solution, i: int, near, can_drive):
             )
 
 
-def improve(ctx: Context, sol: Solution, found, *, deadline: float):
-    """First-improvement local search over ``_moves_at``, scanning
-    the tour's positions in turn, until a whole pass finds nothing or the
-    evaluations are spent: ``options.max_evals``, fewer on big scenarios
+def improve(
+    ctx: Context, sol: Solution, found, *, deadline: float, seed: int = 0
+):
+    """Local search, then ruin and recreate, within one evaluation
+    budget: ``options.max_evals``, fewer on big scenarios
     (``options.max_work`` over the number of entries); never past
-    ``deadline``, a ``time.perf_counter`` value, as a cap."""
-    opts = ctx.options
-    n = len(sol.order)
-    d = ctx.flown[1:, 1:]
-    near = np.argsort(d, axis=1, kind="stable")[:, 1 : opts.neighbours + 1]
-    near = near.tolist()
-    size = len(found[1].xy)
-    budget = min(opts.max_evals, max(1, opts.max_work // size))
-    evals, pos, idle = 0, 0, 0
-    while idle < n and evals < budget:
-        improved = False
-        for cand in _moves_at(sol, pos % n, near, ctx.can_drive):
-            evals += 1
-            trial = evaluate(ctx, cand, found)
-            if trial is not None and trial[0] < found[0] - 1e-6:
-                sol, found, improved = cand, trial, True
-                break
-            if evals >= budget or time.perf_counter() > deadline:
-                return sol, found
-        idle = 0 if improved else idle + 1
-        pos += 1
+    ``deadline``, a ``time.perf_counter`` value, as a cap.
+
+    The local search (:meth:`_Search.descend`) takes first improvements
+    among ``_moves_at`` of the points in a queue (at first the whole tour),
+    requeueing the points next to each change, until the queue is empty:
+    a local optimum. Each
+    round of the second phase then removes a point and its nearest
+    neighbours from the best solution, puts each back where the split
+    says it costs least (:meth:`_Search.recreate`), descends again from
+    the points it touched, and keeps the result if it is shorter. The
+    rounds draw from a ``random.Random(seed)``, so a seed and a budget
+    give one plan.
+    """
+    search = _Search(ctx, len(found[1].xy), deadline)
+    sol, found = search.descend(sol, found, sol.order)
+    rng = random.Random(seed)
+    while search.left():
+        trial = search.recreate(sol, found, rng)
+        if trial is None:
+            continue
+        cand, cand_found, touched = trial
+        cand, cand_found = search.descend(cand, cand_found, touched)
+        if cand_found[0] < found[0] - 1e-6:
+            sol, found = cand, cand_found
     return sol, found
+
+
+class _Search:
+    """The moves and the evaluation budget that :func:`improve` shares
+    between its two phases."""
+
+    def __init__(self, ctx: Context, size: int, deadline: float) -> None:
+        opts = ctx.options
+        self.ctx, self.deadline = ctx, deadline
+        self.budget = min(opts.max_evals, max(1, opts.max_work // size))
+        self.evals = 0
+        d = ctx.flown[1:, 1:]
+        ranked = np.argsort(d, axis=1, kind="stable")
+        self.near = ranked[:, 1 : opts.neighbours + 1].tolist()
+        # Ruins take up to this many of a point's neighbours.
+        self.ruin = ranked[:, 1 : 2 * opts.neighbours + 1].tolist()
+
+    def left(self) -> bool:
+        """Whether evaluations and time remain."""
+        return (
+            self.evals < self.budget and time.perf_counter() <= self.deadline
+        )
+
+    def _evaluate(self, cand: Solution, base):
+        self.evals += 1
+        return evaluate(self.ctx, cand, base)
+
+    def descend(self, sol: Solution, found, queue):
+        """First improvements from the points of ``queue`` until none is
+        left (each change queues its point again and the two points on
+        either side of it in the new tour)."""
+        waiting = deque(dict.fromkeys(queue))
+        queued = set(waiting)
+        can_drive = self.ctx.can_drive
+        while waiting and self.left():
+            p = waiting.popleft()
+            queued.discard(p)
+            i = sol.order.index(p)
+            for cand in _moves_at(sol, i, self.near, can_drive):
+                trial = self._evaluate(cand, found)
+                if trial is not None and trial[0] < found[0] - 1e-6:
+                    sol, found = cand, trial
+                    k = sol.order.index(p)
+                    around = sol.order[max(0, k - 2) : k + 3]
+                    for q in (p, *around):
+                        if q not in queued:
+                            waiting.append(q)
+                            queued.add(q)
+                    break
+                if not self.left():
+                    break
+        return sol, found
+
+    def _spots(self, p, where, wide=False):
+        """Tour positions next to ``p``'s near points (``where`` maps a
+        point to its position); with ``wide``, the wider ring of ruins,
+        and the tour's end if none of those is in the tour either."""
+        ring = self.ruin[p] if wide else self.near[p]
+        spots = {
+            where[q] + side for q in ring if q in where for side in (0, 1)
+        }
+        if wide and not spots:
+            spots = {len(where)}
+        return sorted(spots)
+
+    def recreate(self, sol: Solution, found, rng: random.Random):
+        """Remove a random point and 2-7 of its nearest neighbours, and
+        put each back (in random order) at the place and with the vehicle
+        that the split finds shortest: (solution, found, touched points),
+        or ``None`` if some point found no feasible place."""
+        centre = rng.randrange(len(sol.order))
+        size = rng.randint(2, 7)
+        removed = [centre, *self.ruin[centre][:size]]
+        rng.shuffle(removed)
+        out = set(removed)
+        order = [p for p in sol.order if p not in out]
+        driven = sol.driven - out
+        can_drive = self.ctx.can_drive
+        base = found
+        for p in removed:
+            where = {q: k for k, q in enumerate(order)}
+            # Next to its nearest points still in the tour (or, all of
+            # those removed, next to the nearest of a wider ring).
+            spots = self._spots(p, where) or self._spots(p, where, wide=True)
+            best = None
+            for at in spots:
+                for drive in (False, True) if can_drive[p] else (False,):
+                    cand = Solution(
+                        (*order[:at], p, *order[at:]),
+                        driven | {p} if drive else driven,
+                    )
+                    trial = self._evaluate(cand, base)
+                    if trial is not None and (
+                        best is None or trial[0] < best[1][0] - 1e-6
+                    ):
+                        best = (cand, trial)
+                    if not self.left():
+                        return None
+            if best is None:
+                return None
+            (sol, base) = best
+            order, driven = list(sol.order), sol.driven
+        return sol, base, removed
 
 
 def starts(
