@@ -4,6 +4,7 @@ scenario's road, and at least as good as leapfrog from the same tour."""
 
 import itertools
 import math
+import random
 
 import numpy as np
 import pytest
@@ -22,8 +23,14 @@ from uavugv.planners.meetings import (
     evaluate,
     split,
 )
-from uavugv.planners.options import RendezvousOptions
-from uavugv.planners.rendezvous import build, rendezvous
+from uavugv.planners.options import RendezvousOptions, TourOptions
+from uavugv.planners.rendezvous import (
+    _Search,
+    build,
+    improve,
+    rendezvous,
+    starts,
+)
 
 
 def _cost_of(ctx, e, legs):
@@ -142,3 +149,31 @@ def test_no_points_no_plan():
     s = Scenario((0.0, 0.0), np.zeros((0, 2)))
     assert rendezvous(s, UAV(), UGV(), time_limit=5) is None
     assert evaluate is not None
+
+
+@pytest.mark.parametrize(("suite", "index"), [("free", 2), ("road", 2)])
+def test_ruin_and_recreate_keeps_every_point_and_never_loses(suite, index):
+    """Each ruin and recreate round returns a tour with every point once,
+    costed as a fresh split costs it (the reused labels are right), and
+    the rounds after the local search never lengthen the mission."""
+    s = make_scenario(suite, "small", index)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions(max_evals=3000))
+    sol = next(starts(ctx, TourOptions(), 5))
+    found = evaluate(ctx, sol)
+    search = _Search(ctx, len(found[1].xy), math.inf)
+    search.budget = math.inf  # the rounds below are counted here
+    local, local_found = search.descend(sol, found, sol.order)
+    rng = random.Random(3)
+    for _ in range(4):
+        cand, cand_found, touched = search.recreate(local, local_found, rng)
+        assert sorted(cand.order) == list(range(s.n_points))
+        assert 3 <= len(touched) <= 8 and set(touched) <= set(cand.order)
+        assert cand.driven <= set(np.flatnonzero(ctx.can_drive).tolist())
+        assert cand_found[0] == pytest.approx(evaluate(ctx, cand)[0])
+    best, best_found = improve(ctx, sol, found, deadline=math.inf, seed=0)
+    first = _Search(ctx, len(found[1].xy), math.inf)
+    _, first_found = first.descend(sol, found, sol.order)
+    assert best_found[0] <= first_found[0] + 1e-6
+    plan = build(ctx, best, best_found[1], best_found[2])
+    assert_valid(plan)
+    assert plan.mission_time == pytest.approx(best_found[0])

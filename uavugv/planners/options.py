@@ -30,10 +30,10 @@ by the step they steer, and loadable from a TOML file.
     max_sites = 600
     window = 60
     keep_labels = 8
-    max_evals = 6000
-    max_work = 400000
+    max_evals = 15000
+    max_work = 4000000
     neighbours = 8
-    free_meets = false
+    free_meets = true
 
 ``PlannerOptions.from_file("planner.toml")`` reads it (``uavugv plan ...
 --config planner.toml``); fields it leaves out keep their defaults.
