@@ -24,7 +24,8 @@ time of the plan :func:`build` makes.
 
 A local search (:func:`improve`) hands on-road points between the
 vehicles, moves runs of 1-3 points (Or-opt) and reverses stretches
-(2-opt), judged by the split, until no move shortens the mission; then
+(2-opt), judged by the split, from a queue of points (each change queues
+the points next to it) until the queue is empty; then
 rounds of ruin and recreate (remove a few neighbouring points, put each
 back where the split finds it cheapest, on the vehicle it finds cheapest,
 and descend again) keep the shorter mission, for a fixed number of
@@ -156,8 +157,10 @@ def improve(
 
     The local search (:meth:`_Search.descend`) takes first improvements
     among ``_moves_at`` of the points in a queue (at first the whole tour),
-    requeueing the points next to each change, until the queue is empty:
-    a local optimum. Each
+    requeueing the points next to each change, until the queue is empty
+    (so every point was looked at, and again after a change next to it; a
+    further sweep of the whole tour measured worse, the budget being
+    better spent on the rounds). Each
     round of the second phase then removes a point and its nearest
     neighbours from the best solution, puts each back where the split
     says it costs least (:meth:`_Search.recreate`), descends again from
