@@ -155,7 +155,7 @@ def improve(
     (``options.max_work`` over the number of entries); never past
     ``deadline``, a ``time.perf_counter`` value, as a cap.
 
-    The local search (:meth:`_Search.descend`) takes first improvements
+    The local search (``_Search.descend``) takes first improvements
     among ``_moves_at`` of the points in a queue (at first the whole tour),
     requeueing the points next to each change, until the queue is empty
     (so every point was looked at, and again after a change next to it; a
@@ -163,7 +163,7 @@ def improve(
     better spent on the rounds). Each
     round of the second phase then removes a point and its nearest
     neighbours from the best solution, puts each back where the split
-    says it costs least (:meth:`_Search.recreate`), descends again from
+    says it costs least (``_Search.recreate``), descends again from
     the points it touched, and keeps the result if it is shorter. The
     rounds draw from a ``random.Random(seed)``, so a seed and a budget
     give one plan.
