@@ -59,3 +59,27 @@ def test_every_docstring_reference_to_the_model_exists():
         r"docs/model\.md#([a-z0-9-]+)", (ROOT / "README.md").read_text()
     )
     assert anchors and set(anchors) <= headings, set(anchors) - headings
+
+
+#: A Sphinx cross-reference whose target (or a part of it) is private: the
+#: API reference documents public names only, so the site build refuses it.
+PRIVATE_REFERENCE = re.compile(
+    r":(?:meth|func|class|attr|mod|data|obj):`~?(?:[\w.]*\.)?_[A-Za-z]\w*"
+)
+
+
+def test_no_docstring_refers_to_a_private_name():
+    """Private helpers are named as plain literals, never as references
+    (found here in a second, rather than by the site build)."""
+    assert PRIVATE_REFERENCE.search("(:meth:`_Search.descend`)")
+    pairs = "uavugv.planners.pairs"
+    assert PRIVATE_REFERENCE.search(f":class:`~{pairs}._Replay`")
+    assert not PRIVATE_REFERENCE.search(f":func:`~{pairs}.replay`")
+    assert not PRIVATE_REFERENCE.search(":func:`plan_fleet`")
+    found = [
+        f"{path.relative_to(ROOT)}:{n}: {line.strip()}"
+        for path in sorted((ROOT / "uavugv").rglob("*.py"))
+        for n, line in enumerate(path.read_text().splitlines(), 1)
+        if PRIVATE_REFERENCE.search(line)
+    ]
+    assert not found, "\n".join(found)
