@@ -25,6 +25,7 @@ from uavugv.planners.meetings import (
 )
 from uavugv.planners.options import RendezvousOptions, TourOptions
 from uavugv.planners.rendezvous import (
+    _moves_at,
     _Search,
     build,
     improve,
@@ -177,3 +178,30 @@ def test_ruin_and_recreate_keeps_every_point_and_never_loses(suite, index):
     plan = build(ctx, best, best_found[1], best_found[2])
     assert_valid(plan)
     assert plan.mission_time == pytest.approx(best_found[0])
+
+
+@pytest.mark.parametrize(
+    ("suite", "scale"),
+    [("free", "medium"), ("road", "small"), ("grid", "small")],
+)
+def test_the_early_stop_costs_as_the_whole_split(suite, scale):
+    """A split that stops once its labels are the base's shifted in time
+    (``full`` off) gives the cost of the whole programme, for every local
+    move around a tour, and it does stop early on some of them."""
+    s = make_scenario(suite, scale, 1)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions())
+    sol = next(starts(ctx, TourOptions(), 5))
+    found = evaluate(ctx, sol)
+    search = _Search(ctx, len(found[1].xy), math.inf)
+    stopped = 0
+    for i in range(0, len(sol.order), 3):
+        for cand in _moves_at(sol, i, search.near, ctx.can_drive):
+            whole = evaluate(ctx, cand, found)
+            quick = evaluate(ctx, cand, found, full=False)
+            assert (whole is None) == (quick is None)
+            if whole is None:
+                continue
+            assert quick[0] == pytest.approx(whole[0], abs=1e-6)
+            assert whole[0] == pytest.approx(evaluate(ctx, cand)[0], abs=1e-6)
+            stopped += quick[3] is None
+    assert stopped > 0

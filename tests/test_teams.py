@@ -8,6 +8,7 @@ from helpers import assert_valid
 
 from uavugv import free_scenario, plan, road_scenario
 from uavugv.model.fleet import Fleet
+from uavugv.planners import teams as teams_module
 from uavugv.planners.teams import divide
 from uavugv.solvers.bounds import fleet_lower_bound, mission_lower_bound
 
@@ -53,6 +54,27 @@ def test_best_is_never_slower_with_more_vehicles(scenario):
         p = plan(scenario, "best", uavs=k, ugvs=m, **FAST)
         assert_valid(p)
         assert p.mission_time <= one.mission_time + 1e-6, (k, m)
+
+
+def test_best_with_two_ugvs_is_never_slower_than_one_pair(
+    scenario, monkeypatch
+):
+    """However badly the sectors fall (here one UGV gets every point and
+    no UAV), ``best`` with two UGVs keeps the one-UAV, one-UGV plan."""
+    one = plan(scenario, "best", **FAST)
+
+    def lopsided(s, fleet, teams):
+        return (
+            teams_module.Team(0, (), tuple(range(s.n_points))),
+            teams_module.Team(1, tuple(range(fleet.k)), ()),
+        )
+
+    monkeypatch.setattr(teams_module, "divide", lopsided)
+    p = plan(scenario, "best", uavs=2, ugvs=2, **FAST)
+    assert_valid(p)
+    assert p.mission_time == pytest.approx(one.mission_time)
+    (team,) = [t for t in p.info.details.teams if t.points]
+    assert len(team.uavs) == 1
 
 
 def test_fleet_bound_is_the_single_bound_for_one_pair(scenario):

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 import time
+from operator import itemgetter
 
 import numpy as np
 
@@ -45,6 +46,9 @@ from .timeline import MissionBuilder
 FLIGHT_MARGIN = 1e-6
 
 
+_time = itemgetter(0)
+
+
 def prune_labels(labels: list, rate: bool, rho: float, keep: int) -> list:
     """The labels no other label dominates, fastest first, at most ``keep``.
 
@@ -54,18 +58,23 @@ def prune_labels(labels: list, rate: bool, rho: float, keep: int) -> list:
     at every rendezvous) and still be no later. Sorts ``labels`` in place.
     """
     out = []
-    labels.sort(key=lambda x: (x[0], -x[1]))
+    # By time alone (a tuple key costs twice as much): a label tied in
+    # time with a kept one and holding more fuel is then kept as well, so
+    # the front may hold a dominated label, never lose a needed one.
+    labels.sort(key=_time)
+    top = -math.inf  # the most fuel of a kept label
     for lab in labels:
         t, fuel = lab[0], lab[1]
-        for kept in out:
-            if kept[1] >= fuel - 1e-9 or (
-                rate and kept[0] + (fuel - kept[1]) / rho <= t + 1e-9
-            ):
-                break
-        else:
-            out.append(lab)
-            if len(out) >= keep:
-                break
+        if top >= fuel - 1e-9:
+            continue
+        if rate and any(
+            kept[0] + (fuel - kept[1]) / rho <= t + 1e-9 for kept in out
+        ):
+            continue
+        out.append(lab)
+        top = fuel
+        if len(out) >= keep:
+            break
     return out
 
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -45,16 +46,34 @@ class Solution:
     driven: frozenset[int]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Entries:
-    """A solution as the split reads it: ``xy``, ``site`` (-1 where the
-    UGV cannot stand), ``kind`` and ``point`` (-1 for the depot and
-    meeting places) of each entry, the depot first and last."""
+    """A solution as the split reads it, the depot first and last: per
+    entry its position (``xy_array``, m), the site where the UGV can stand
+    there (``site_array``, -1 where it cannot), its ``kind`` and its point
+    (``point_array``, -1 for the depot and meeting places). The same as
+    plain lists: ``xy`` (tuples), ``site``, ``kind``, ``point``."""
 
-    xy: list[tuple[float, float]]
-    site: list[int]
-    kind: list[int]
-    point: list[int]
+    xy_array: np.ndarray
+    site_array: np.ndarray
+    kind_array: np.ndarray
+    point_array: np.ndarray
+
+    @cached_property
+    def xy(self) -> list[tuple[float, float]]:
+        return [tuple(p) for p in self.xy_array.tolist()]
+
+    @cached_property
+    def site(self) -> list[int]:
+        return self.site_array.tolist()
+
+    @cached_property
+    def kind(self) -> list[int]:
+        return self.kind_array.tolist()
+
+    @cached_property
+    def point(self) -> list[int]:
+        return self.point_array.tolist()
 
 
 class Context:
@@ -85,49 +104,55 @@ class Context:
         self.ground = Ground.of(scenario)
         self.uav, self.ugv, self.options = uav, ugv, options
         self.road = self.ground.distances.tolist()
-        xy = np.vstack([scenario.depot, scenario.points])
-        # Row 0 the depot, row p + 1 point p: distances to every site.
-        self.to_sites = distance_matrix(xy, self.ground.sites)
-        self.flown = distance_matrix(xy)
+        # Row 0 the depot, row p + 1 point p.
+        self.xy = np.vstack([scenario.depot, scenario.points]).astype(float)
+        self.to_sites = distance_matrix(self.xy, self.ground.sites)
+        self.flown = distance_matrix(self.xy)
         self.can_drive = self.ground.point_sites >= 0
         self.free = scenario.road is None
+        #: Legs the split has weighed so far (from each rendezvous, the
+        #: earlier ones it tried): the compute a search budgets, counted,
+        #: so that the budget gives one plan whatever the machine.
+        self.work = 0
 
     def entries(self, sol: Solution) -> Entries:
         """The entries of ``sol``, with the best meeting place in every
         gap next to a UAV point."""
-        g = self.ground
-        xy = [tuple(self.scenario.depot)]
-        site, kind, point = [0], [MEET], [-1]
-        rows = [0, *(p + 1 for p in sol.order), 0]
-        kinds = [
-            MEET,
-            *(UGV_POINT if p in sol.driven else UAV_POINT for p in sol.order),
-            MEET,
-        ]
-        sites = [0, *(int(g.point_sites[p]) for p in sol.order), 0]
-        meets = self._meets(rows, sites)
-        for k in range(1, len(rows)):
-            if UAV_POINT in (kinds[k - 1], kinds[k]) and meets[k - 1]:
-                place, s = meets[k - 1]
-                xy.append(place)
-                site.append(s)
-                kind.append(MEET)
-                point.append(-1)
-            if k < len(rows) - 1:
-                p = sol.order[k - 1]
-                xy.append(tuple(map(float, self.scenario.points[p])))
-                site.append(sites[k])
-                kind.append(kinds[k])
-                point.append(p)
-        xy.append(tuple(self.scenario.depot))
-        site.append(0)
-        kind.append(MEET)
-        point.append(-1)
+        order = np.asarray(sol.order, dtype=np.int64)
+        rows = np.concatenate(([0], order + 1, [0]))
+        driven = np.zeros(len(self.can_drive), dtype=bool)
+        driven[list(sol.driven)] = True
+        kinds = np.full(len(rows), MEET, dtype=np.int64)
+        kinds[1:-1] = np.where(driven[order], UGV_POINT, UAV_POINT)
+        sites = np.zeros(len(rows), dtype=np.int64)
+        sites[1:-1] = self.ground.point_sites[order]
+        points = rows - 1
+        # A meeting place in gap g (between rows g and g + 1) goes where
+        # one of its two ends is a UAV point and a place was found.
+        meet_xy, meet_site, found = self._meets(rows, sites)
+        flies = kinds == UAV_POINT
+        meet = found & (flies[:-1] | flies[1:])
+        # Entry rows[g + 1] moves down by the meeting places before it.
+        at = np.arange(len(rows))
+        at[1:] += np.cumsum(meet)
+        n = len(rows) + int(meet.sum())
+        xy = np.empty((n, 2))
+        site = np.empty(n, dtype=np.int64)
+        kind = np.full(n, MEET, dtype=np.int64)
+        point = np.full(n, -1, dtype=np.int64)
+        xy[at], site[at], kind[at], point[at] = (
+            self.xy[rows],
+            sites,
+            kinds,
+            points,
+        )
+        places = at[1:][meet] - 1
+        xy[places], site[places] = meet_xy[meet], meet_site[meet]
         return Entries(xy, site, kind, point)
 
-    def _meets(self, rows, sites) -> list:
+    def _meets(self, rows, sites):
         """The meeting place of each gap between consecutive tour entries
-        (``rows`` of :attr:`flown`), as (xy, site), or ``None``.
+        (``rows`` of :attr:`flown`): (xy, site, found) arrays, one per gap.
 
         On a road: the site (node of the split road) that costs the UAV the
         least detour. In free terrain, where the UGV can stand anywhere:
@@ -136,19 +161,19 @@ class Context:
         either side), so that the UAV loses nothing and the UGV, driving
         from meeting place to meeting place, cuts the tour's corners.
         """
+        gaps = len(rows) - 1
         if self.free and not self.options.free_meets:
-            return [None] * (len(rows) - 1)
+            return (
+                np.zeros((gaps, 2)),
+                np.zeros(gaps, np.int64),
+                (np.zeros(gaps, dtype=bool)),
+            )
         if not self.free:
             detour = self.to_sites[rows[:-1]] + self.to_sites[rows[1:]]
-            best = np.argmin(detour, axis=1).tolist()
-            sites_xy = self.ground.sites
-            return [
-                None
-                if s in (sites[k], sites[k + 1])
-                else (tuple(map(float, sites_xy[s])), s)
-                for k, s in enumerate(best)
-            ]
-        xy = np.vstack([self.scenario.depot, self.scenario.points])[rows]
+            best = np.argmin(detour, axis=1)
+            found = (best != sites[:-1]) & (best != sites[1:])
+            return self.ground.sites[best], best, found
+        xy = self.xy[rows]
         n = len(xy)
         cum = np.vstack([np.zeros(2), np.cumsum(xy, axis=0)])
         lo = np.clip(np.arange(n) - 2, 0, n)
@@ -165,10 +190,7 @@ class Context:
         )
         foot = a + t[:, None] * ab
         ends = np.minimum(np.hypot(*(foot - a).T), np.hypot(*(foot - b).T))
-        return [
-            (tuple(map(float, f)), 0) if gap > SAME_PLACE else None
-            for f, gap in zip(foot, ends)
-        ]
+        return foot, np.zeros(gaps, dtype=np.int64), ends > SAME_PLACE
 
 
 def _spacing(scenario: Scenario, options: RendezvousOptions) -> float:
@@ -180,58 +202,96 @@ def _spacing(scenario: Scenario, options: RendezvousOptions) -> float:
 
 
 def _chains(e: Entries, kind: int, hop):
-    """Prefix lengths along the entries of ``kind``: (cum, next, prev),
-    where cum[k] is the length from the first such entry to entry k (for
-    entries of that kind), next[k] the first such entry at or after k
-    (len if none) and prev[k] the last at or before k (-1 if none)."""
-    n = len(e.kind)
-    cum = [0.0] * n
-    nxt, prv = [n] * (n + 1), [-1] * n
-    last, total = -1, 0.0
-    for k in range(n):
-        if e.kind[k] == kind:
-            if last >= 0:
-                total += hop(last, k)
-            cum[k], last = total, k
-        prv[k] = last
-    for k in range(n - 1, -1, -1):
-        nxt[k] = k if e.kind[k] == kind else nxt[k + 1]
-    return cum, nxt, prv
+    """Prefix lengths along the entries of ``kind``: (cum, next, prev,
+    out, into) as lists, where cum[k] is the length from the first such
+    entry to entry k (for entries of that kind), next[k] the first such
+    entry at or after k (len if none), prev[k] the last at or before k (-1
+    if none), out[k] the hop from entry k to ``next[k + 1]`` and into[k]
+    from ``prev[k - 1]`` to k (0 where there is none). ``hop(a, b)`` gives
+    the lengths between entry arrays ``a`` and ``b``."""
+    n = len(e.kind_array)
+    ids = np.flatnonzero(e.kind_array == kind)
+    cum = np.zeros(n)
+    cum[ids[1:]] = np.cumsum(hop(ids[:-1], ids[1:]))
+    k = np.arange(n)
+    # With a sentinel on either side: -1 before the first, n after the
+    # last.
+    padded = np.concatenate(([-1], ids, [n]))
+    prv = padded[np.searchsorted(ids, k, side="right")]
+    nxt = padded[np.searchsorted(ids, np.arange(n + 1), side="left") + 1]
+    out, into = np.zeros(n), np.zeros(n)
+    after = nxt[1:]  # next[k + 1]
+    has = after < n
+    out[has] = hop(k[has], after[has])
+    before = np.concatenate(([-1], prv[:-1]))  # prev[k - 1]
+    has = before >= 0
+    into[has] = hop(before[has], k[has])
+    return (
+        cum.tolist(),
+        nxt.tolist(),
+        prv.tolist(),
+        out.tolist(),
+        into.tolist(),
+    )
 
 
-def _hops(nxt, prv, hop, n):
-    """(out, into): ``out[k]`` the hop from entry k to the next entry of a
-    chain after it (``nxt[k + 1]``), ``into[k]`` from the last one before
-    it (``prv[k - 1]``) to k; 0 where there is none."""
-    out, into = [0.0] * n, [0.0] * n
-    for k in range(n):
-        if k + 1 < n and nxt[k + 1] < n:
-            out[k] = hop(k, nxt[k + 1])
-        if k > 0 and prv[k - 1] >= 0:
-            into[k] = hop(prv[k - 1], k)
-    return out, into
+def _differ(a: Entries, b: Entries, ka, kb) -> np.ndarray:
+    """Where entries ``ka`` of ``a`` and ``kb`` of ``b`` differ."""
+    return (
+        (a.site_array[ka] != b.site_array[kb])
+        | (a.kind_array[ka] != b.kind_array[kb])
+        | (a.xy_array[ka] != b.xy_array[kb]).any(axis=1)
+    )
 
 
 def _first_change(a: Entries, b: Entries) -> int:
     """The first entry position where ``a`` and ``b`` differ."""
-    n = min(len(a.site), len(b.site))
-    for k in range(n):
-        if (
-            a.site[k] != b.site[k]
-            or a.kind[k] != b.kind[k]
-            or (a.xy[k] != b.xy[k])
-        ):
-            return k
-    return n
+    n = min(len(a.site_array), len(b.site_array))
+    k = np.arange(n)
+    d = _differ(a, b, k, k)
+    return int(np.argmax(d)) if d.any() else n
 
 
-def split(ctx: Context, e: Entries, base=None):
+def _same_tail(a: Entries, b: Entries, head: int) -> int:
+    """How many entries ``a`` and ``b`` share at their ends, counting
+    only entries after the first ``head`` of each."""
+    na, nb = len(a.site_array), len(b.site_array)
+    n = min(na, nb) - head
+    if n <= 0:
+        return 0
+    back = np.arange(1, n + 1)
+    d = _differ(a, b, na - back, nb - back)
+    return int(np.argmax(d)) if d.any() else n
+
+
+def _shifted(here, there, tol=1e-6):
+    """The time by which the labels ``here`` trail the labels ``there``
+    if both hold the same fuels in the same order (``None`` if not)."""
+    if len(here) != len(there):
+        return None
+    shift = here[0][0] - there[0][0]
+    for a, b in zip(here, there):
+        if abs(a[1] - b[1]) > tol or abs(a[0] - b[0] - shift) > tol:
+            return None
+    return shift
+
+
+def split(ctx: Context, e: Entries, base=None, full: bool = True):
     """The fastest cut of the entries into legs (module docstring).
 
     ``base`` is (entries, fronts) of an earlier split: the labels of every
     rendezvous before the first entry that differs are taken from it (a
     label depends only on the entries up to its own), so a local move
     re-runs only the part of the programme it changes.
+
+    With ``full`` off and a ``base``, the programme also stops early once
+    it is past the last entry that differs and the labels of every
+    rendezvous a later leg can start from equal the base's, all later by
+    one time ``shift``: the legs from there on are the base's (the same
+    entries), and every step of the programme (adding leg times, charging,
+    pruning) commutes with a shift in time, so every later label is the
+    base's plus ``shift`` and so is the mission. Only the cost is known
+    then; legs and fronts are ``None``.
 
     Returns
     -------
@@ -241,12 +301,20 @@ def split(ctx: Context, e: Entries, base=None):
         feasible.
     """
     uav, road = ctx.uav, ctx.road
-    xy, site, n = e.xy, e.site, len(e.xy)
-    xs, ys = [p[0] for p in xy], [p[1] for p in xy]
+    site, n = e.site, len(e.site)
+    xs, ys = e.xy_array[:, 0].tolist(), e.xy_array[:, 1].tolist()
     hypot = math.hypot
+    pts, sites = e.xy_array, e.site_array
 
-    def flown(a, b):
-        return hypot(xs[b] - xs[a], ys[b] - ys[a])
+    def flown_many(a, b):
+        return np.hypot(*(pts[b] - pts[a]).T)
+
+    if ctx.free:
+        driven_many = flown_many
+    else:
+
+        def driven_many(a, b):
+            return ctx.ground.distances[sites[a], sites[b]]
 
     if ctx.free:  # the UGV drives straight
 
@@ -258,12 +326,10 @@ def split(ctx: Context, e: Entries, base=None):
         def gd(a, b):
             return road[site[a]][site[b]]
 
-    cum_a, next_a, prev_a = _chains(e, UAV_POINT, flown)
-    cum_g, next_g, prev_g = _chains(e, UGV_POINT, gd)
     # The hops from each entry to the next point of a kind and from the
     # last one before it, once, not once per leg.
-    out_a, in_a = _hops(next_a, prev_a, flown, n)
-    out_g, in_g = _hops(next_g, prev_g, gd, n)
+    cum_a, next_a, prev_a, out_a, in_a = _chains(e, UAV_POINT, flown_many)
+    cum_g, next_g, prev_g, out_g, in_g = _chains(e, UGV_POINT, driven_many)
     # Plain numbers in the hot loop (properties evaluate polynomials).
     power, v_a, v_g = uav.power, uav.speed, ctx.ugv.speed
     reserve, capacity = uav.reserve, uav.capacity
@@ -275,6 +341,8 @@ def split(ctx: Context, e: Entries, base=None):
     rendezvous = [k for k in range(n) if site[k] >= 0]
     front = {0: [(0.0, capacity, None, None)]}
     first = 1
+    # Entries from ``tail`` on are the base's, ``offset`` places later.
+    tail, offset, before = n, 0, None
     if base is not None:
         m = _first_change(base[0], e)
         front = {j: f for j, f in base[1].items() if j < m}
@@ -283,11 +351,44 @@ def split(ctx: Context, e: Entries, base=None):
             len(rendezvous),
         )
         first = max(first, 1)
+        if not full:
+            tail = n - _same_tail(base[0], e, m)
+            offset, before = len(base[0].site) - n, base[1]
+
+    def settled(jj):
+        """The shift if every rendezvous the one after ``jj`` can start a
+        leg from (the loop's own bounds) holds the base's labels, shifted."""
+        jn = rendezvous[jj + 1]
+        la, shift = prev_a[jn - 1], None
+        for ii in range(jj, -1, -1):
+            i = rendezvous[ii]
+            if jn - i > window:
+                break
+            fa = next_a[i + 1]
+            if fa < jn and cum_a[la] - cum_a[fa] > reach:
+                break
+            if i < tail:
+                return None
+            here, there = front.get(i), before.get(i + offset)
+            if here is None or there is None:
+                if here is not there:
+                    return None
+                continue
+            moved = _shifted(here, there)
+            if moved is None or (
+                shift is not None and abs(moved - shift) > 1e-6
+            ):
+                return None
+            shift = moved
+        return shift
+
+    work = 0
     for jj in range(first, len(rendezvous)):
         j = rendezvous[jj]
         la, lg = prev_a[j - 1], prev_g[j - 1]
         end_a, end_g = cum_a[la] + in_a[j], cum_g[lg] + in_g[j]
         labels = []
+        ii = jj
         for ii in range(jj - 1, -1, -1):
             i = rendezvous[ii]
             if j - i > window:
@@ -313,19 +414,35 @@ def split(ctx: Context, e: Entries, base=None):
                 continue
             d = out_g[i] - cum_g[fg] + end_g if has_g else gd(i, j)
             busy = max(d / v_g, fly)
+            # Every label that must charge leaves with the same fuel
+            # (the reserve, or a full tank less the flight): only the
+            # earliest of them can be on the front.
+            charged = None
             for lab in here:
                 t, fuel = lab[0], lab[1]
                 short = need - (fuel - reserve)
-                if short > 0:
-                    if rate:
-                        t += short / rho
-                        fuel += short
-                    else:
-                        t += fixed
-                        fuel = capacity
-                labels.append((t + busy, fuel - need, i, lab))
+                if short <= 0:
+                    labels.append((t + busy, fuel - need, i, lab))
+                    continue
+                if rate:
+                    t += short / rho
+                    fuel += short
+                else:
+                    t += fixed
+                    fuel = capacity
+                if charged is None or t + busy < charged[0]:
+                    charged = (t + busy, fuel - need, i, lab)
+            if charged is not None:
+                labels.append(charged)
+        work += jj - ii
         if labels:
             front[j] = prune_labels(labels, rate, rho, keep)
+        if j >= tail and jj + 1 < len(rendezvous):
+            shift = settled(jj)
+            if shift is not None:
+                ctx.work += work
+                return before[n - 1 + offset][0][0] + shift, None, None
+    ctx.work += work
     if n - 1 not in front:
         return None
     best = front[n - 1][0]
@@ -337,12 +454,14 @@ def split(ctx: Context, e: Entries, base=None):
     return best[0], legs[::-1], front
 
 
-def evaluate(ctx: Context, sol: Solution, base=None):
+def evaluate(ctx: Context, sol: Solution, base=None, full: bool = True):
     """(cost, entries, legs, fronts) of a solution, or ``None`` if
-    infeasible; ``base`` is an earlier result to reuse (:func:`split`)."""
+    infeasible; ``base`` is an earlier full result to reuse, ``full`` off
+    asks only for the cost (legs and fronts may be ``None``; :func:`split`).
+    """
     e = ctx.entries(sol)
     reuse = None if base is None else (base[1], base[3])
-    found = split(ctx, e, reuse)
+    found = split(ctx, e, reuse, full)
     if found is None:
         return None
     return found[0], e, found[1], found[2]

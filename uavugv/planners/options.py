@@ -30,8 +30,8 @@ by the step they steer, and loadable from a TOML file.
     max_sites = 600
     window = 60
     keep_labels = 8
-    max_evals = 15000
-    max_work = 4000000
+    max_evals = 30000
+    max_work = 12000000
     neighbours = 8
     free_meets = true
 
@@ -186,11 +186,13 @@ class RendezvousOptions:
     max_evals
         Split evaluations the search may spend, local search and ruin and
         recreate together (a count, so plans are deterministic). Default
-        15 000.
+        30 000.
     max_work
-        A cap on evaluations times entries (each evaluation costs about
-        its number of entries): big scenarios get fewer evaluations, so
-        that a plan stays within about a minute. Default 4 000 000.
+        A cap on the legs the split may weigh over the whole search (each
+        evaluation counts the legs it tried, so the cap follows the
+        compute, about a microsecond a leg, and stays a count): big
+        scenarios get fewer evaluations, so that a plan stays within
+        about a minute. Default 12 000 000.
     neighbours
         Nearest points next to which a run of points may move. Default 8.
     free_meets
@@ -202,8 +204,8 @@ class RendezvousOptions:
     max_sites: int = 600
     window: int = 60
     keep_labels: int = 8
-    max_evals: int = 15_000
-    max_work: int = 4_000_000
+    max_evals: int = 30_000
+    max_work: int = 12_000_000
     neighbours: int = 8
     free_meets: bool = True
 

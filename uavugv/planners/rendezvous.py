@@ -150,10 +150,10 @@ def _moves_at(sol: Solution, i: int, near, can_drive):
 def improve(
     ctx: Context, sol: Solution, found, *, deadline: float, seed: int = 0
 ):
-    """Local search, then ruin and recreate, within one evaluation
-    budget: ``options.max_evals``, fewer on big scenarios
-    (``options.max_work`` over the number of entries); never past
-    ``deadline``, a ``time.perf_counter`` value, as a cap.
+    """Local search, then ruin and recreate, within one budget:
+    ``options.max_evals`` evaluations, and ``options.max_work`` legs
+    weighed by the split (``Context.work``), whichever runs out first;
+    never past ``deadline``, a ``time.perf_counter`` value, as a cap.
 
     The local search (``_Search.descend``) takes first improvements
     among ``_moves_at`` of the points in a queue (at first the whole tour),
@@ -189,7 +189,8 @@ class _Search:
     def __init__(self, ctx: Context, size: int, deadline: float) -> None:
         opts = ctx.options
         self.ctx, self.deadline = ctx, deadline
-        self.budget = min(opts.max_evals, max(1, opts.max_work // size))
+        self.budget = opts.max_evals
+        self.work_until = ctx.work + opts.max_work
         self.evals = 0
         d = ctx.flown[1:, 1:]
         ranked = np.argsort(d, axis=1, kind="stable")
@@ -200,11 +201,22 @@ class _Search:
     def left(self) -> bool:
         """Whether evaluations and time remain."""
         return (
-            self.evals < self.budget and time.perf_counter() <= self.deadline
+            self.evals < self.budget
+            and self.ctx.work < self.work_until
+            and time.perf_counter() <= self.deadline
         )
 
     def _evaluate(self, cand: Solution, base):
+        """The cost of a candidate (legs and labels may be missing:
+        ``split`` with ``full`` off), counted against the budget."""
         self.evals += 1
+        return evaluate(self.ctx, cand, base, full=False)
+
+    def _complete(self, cand: Solution, found, base):
+        """``found`` with its legs and labels: the split again, reusing
+        ``base``, if the shortcut left them out."""
+        if found[3] is not None:
+            return found
         return evaluate(self.ctx, cand, base)
 
     def descend(self, sol: Solution, found, queue):
@@ -221,7 +233,7 @@ class _Search:
             for cand in _moves_at(sol, i, self.near, can_drive):
                 trial = self._evaluate(cand, found)
                 if trial is not None and trial[0] < found[0] - 1e-6:
-                    sol, found = cand, trial
+                    sol, found = cand, self._complete(cand, trial, found)
                     k = sol.order.index(p)
                     around = sol.order[max(0, k - 2) : k + 3]
                     for q in (p, *around):
@@ -280,7 +292,7 @@ class _Search:
                         return None
             if best is None:
                 return None
-            (sol, base) = best
+            sol, base = best[0], self._complete(*best, base)
             order, driven = list(sol.order), sol.driven
         return sol, base, removed
 

@@ -15,11 +15,11 @@ UAVs as a team.
    with ``best`` the team keeps the shorter of the squad's mission and the
    best one-UAV mission with the other UAVs left at home.
 3. **The fleet plan.** The teams' timelines under the fleet's ids; a UAV
-   or UGV no team uses stays at the depot. With one UGV, ``best`` is never
-   slower with more UAVs than with one (the one-UAV plan is a candidate).
-   With several UGVs every UGV gets a team; one team of every UAV (the
-   other UGVs home) is not weighed, as it would double the compute and
-   sectors are far shorter on every suite measured.
+   or UGV no team uses stays at the depot. ``best`` is never slower than
+   one UAV with one UGV: with one UGV the one-UAV plan is a candidate of
+   the team; with several, the sector teams are weighed against that
+   plan (the UAV of most range on the first UGV, every other vehicle at
+   home), which costs one more one-UAV plan of the whole scenario.
 """
 
 from __future__ import annotations
@@ -124,9 +124,18 @@ def plan_fleet(
         uav=..., ugv=..., **plan_args)``.
     """
     deadline = time.perf_counter() + plan_args["options"].time_limit
-    return _teams_plan(
-        scenario, fleet, method, plan_one, fleet.m, plan_args, deadline
+    sectors = divide(scenario, fleet, fleet.m)
+    plan = _teams_plan(
+        scenario, fleet, method, plan_one, sectors, plan_args, deadline
     )
+    if method != "best" or fleet.m == 1 or scenario.n_points == 0:
+        return plan
+    lead = max(range(fleet.k), key=lambda i: (fleet.uavs[i].range, -i))
+    alone = (Team(0, (lead,), tuple(range(scenario.n_points))),)
+    one = _teams_plan(
+        scenario, fleet, method, plan_one, alone, plan_args, deadline
+    )
+    return one if one.mission_time < plan.mission_time - 1e-9 else plan
 
 
 def _left(deadline: float) -> float:
@@ -136,9 +145,10 @@ def _left(deadline: float) -> float:
 def _teams_plan(
     scenario, fleet, method, plan_one, teams, plan_args, deadline
 ) -> FleetPlan:
+    """The fleet plan of ``teams`` (a team each), the rest at home."""
     legs: dict[str, tuple[Leg, ...]] = {}
     records, stops, roads = [], [], []
-    for team in divide(scenario, fleet, teams):
+    for team in teams:
         team_legs, record, team_stops, road = _plan_team(
             scenario, fleet, team, method, plan_one, plan_args, deadline
         )
