@@ -31,7 +31,7 @@ by the step they steer, and loadable from a TOML file.
     window = 60
     keep_labels = 8
     max_evals = 30000
-    max_work = 12000000
+    max_work = 15000000
     neighbours = 8
     free_meets = true
 
@@ -192,7 +192,7 @@ class RendezvousOptions:
         evaluation counts the legs it tried, so the cap follows the
         compute, about a microsecond a leg, and stays a count): big
         scenarios get fewer evaluations, so that a plan stays within
-        about a minute. Default 12 000 000.
+        about a minute. Default 15 000 000.
     neighbours
         Nearest points next to which a run of points may move. Default 8.
     free_meets
@@ -205,7 +205,7 @@ class RendezvousOptions:
     window: int = 60
     keep_labels: int = 8
     max_evals: int = 30_000
-    max_work: int = 12_000_000
+    max_work: int = 15_000_000
     neighbours: int = 8
     free_meets: bool = True
 

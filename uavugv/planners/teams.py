@@ -19,7 +19,8 @@ UAVs as a team.
    one UAV with one UGV: with one UGV the one-UAV plan is a candidate of
    the team; with several, the sector teams are weighed against that
    plan (the UAV of most range on the first UGV, every other vehicle at
-   home), which costs one more one-UAV plan of the whole scenario.
+   home), which costs one more one-UAV plan of the whole scenario unless
+   that pair's lower bound already exceeds the sectors' mission.
 """
 
 from __future__ import annotations
@@ -131,6 +132,9 @@ def plan_fleet(
     if method != "best" or fleet.m == 1 or scenario.n_points == 0:
         return plan
     lead = max(range(fleet.k), key=lambda i: (fleet.uavs[i].range, -i))
+    bound = mission_lower_bound(scenario, fleet.uavs[lead], fleet.ugvs[0])
+    if bound.bound >= plan.mission_time:
+        return plan  # no plan of that one pair can be faster
     alone = (Team(0, (lead,), tuple(range(scenario.n_points))),)
     one = _teams_plan(
         scenario, fleet, method, plan_one, alone, plan_args, deadline
