@@ -205,3 +205,18 @@ def test_the_early_stop_costs_as_the_whole_split(suite, scale):
             assert whole[0] == pytest.approx(evaluate(ctx, cand)[0], abs=1e-6)
             stopped += quick[3] is None
     assert stopped > 0
+
+
+def test_the_work_budget_counts_the_legs_weighed():
+    """``max_work`` caps the legs the split weighs over the search (a count
+    kept on the context): with a cap of one leg the search stops after its
+    first evaluation, and every evaluation adds to the count."""
+    s = make_scenario("free", "small", 1)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions(max_work=1))
+    sol = next(starts(ctx, TourOptions(), 5))
+    found = evaluate(ctx, sol)
+    before = ctx.work
+    assert before > 0
+    search = _Search(ctx, len(found[1].xy), math.inf)
+    search.descend(sol, found, sol.order)
+    assert search.evals == 1 and ctx.work > before
