@@ -300,32 +300,8 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
         labels per rendezvous (for a later ``base``); ``None`` if no cut is
         feasible.
     """
-    uav, road = ctx.uav, ctx.road
-    site, n = e.site, len(e.site)
-    xs, ys = e.xy_array[:, 0].tolist(), e.xy_array[:, 1].tolist()
-    hypot = math.hypot
-    pts, sites = e.xy_array, e.site_array
-
-    def flown_many(a, b):
-        return np.hypot(*(pts[b] - pts[a]).T)
-
-    if ctx.free:
-        driven_many = flown_many
-    else:
-
-        def driven_many(a, b):
-            return ctx.ground.distances[sites[a], sites[b]]
-
-    if ctx.free:  # the UGV drives straight
-
-        def gd(a, b):
-            return hypot(xs[b] - xs[a], ys[b] - ys[a])
-
-    else:
-
-        def gd(a, b):
-            return road[site[a]][site[b]]
-
+    uav, site, n = ctx.uav, e.site, len(e.site)
+    gd, flown_many, driven_many = _distances(ctx, e)
     # The hops from each entry to the next point of a kind and from the
     # last one before it, once, not once per leg.
     cum_a, next_a, prev_a, out_a, in_a = _chains(e, UAV_POINT, flown_many)
@@ -339,49 +315,11 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
     rho, fixed = uav.recharge.power, uav.recharge.time
     window, keep = ctx.options.window, ctx.options.keep_labels
     rendezvous = [k for k in range(n) if site[k] >= 0]
-    front = {0: [(0.0, capacity, None, None)]}
-    first = 1
     # Entries from ``tail`` on are the base's, ``offset`` places later.
-    tail, offset, before = n, 0, None
-    if base is not None:
-        m = _first_change(base[0], e)
-        front = {j: f for j, f in base[1].items() if j < m}
-        first = next(
-            (jj for jj, j in enumerate(rendezvous) if j >= m),
-            len(rendezvous),
-        )
-        first = max(first, 1)
-        if not full:
-            tail = n - _same_tail(base[0], e, m)
-            offset, before = len(base[0].site) - n, base[1]
-
-    def settled(jj):
-        """The shift if every rendezvous the one after ``jj`` can start a
-        leg from (the loop's own bounds) holds the base's labels, shifted."""
-        jn = rendezvous[jj + 1]
-        la, shift = prev_a[jn - 1], None
-        for ii in range(jj, -1, -1):
-            i = rendezvous[ii]
-            if jn - i > window:
-                break
-            fa = next_a[i + 1]
-            if fa < jn and cum_a[la] - cum_a[fa] > reach:
-                break
-            if i < tail:
-                return None
-            here, there = front.get(i), before.get(i + offset)
-            if here is None or there is None:
-                if here is not there:
-                    return None
-                continue
-            moved = _shifted(here, there)
-            if moved is None or (
-                shift is not None and abs(moved - shift) > 1e-6
-            ):
-                return None
-            shift = moved
-        return shift
-
+    front, first, tail, offset, before = _reuse(
+        e, base, rendezvous, full, capacity
+    )
+    chain_a = (cum_a, next_a, prev_a)
     work = 0
     for jj in range(first, len(rendezvous)):
         j = rendezvous[jj]
@@ -438,7 +376,10 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
         if labels:
             front[j] = prune_labels(labels, rate, rho, keep)
         if j >= tail and jj + 1 < len(rendezvous):
-            shift = settled(jj)
+            shift = _settled(
+                jj, rendezvous, front, (before, tail, offset), chain_a,
+                (window, reach),
+            )  # fmt: skip
             if shift is not None:
                 ctx.work += work
                 return before[n - 1 + offset][0][0] + shift, None, None
@@ -446,12 +387,96 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
     if n - 1 not in front:
         return None
     best = front[n - 1][0]
+    return best[0], _legs(best, n), front
+
+
+def _distances(ctx: Context, e: Entries):
+    """(drive, flown_many, driven_many): the UGV's distance between two
+    entries, and the flown and driven lengths between entry arrays."""
+    pts, sites = e.xy_array, e.site_array
+
+    def flown_many(a, b):
+        return np.hypot(*(pts[b] - pts[a]).T)
+
+    if ctx.free:  # the UGV drives straight
+        xs, ys = pts[:, 0].tolist(), pts[:, 1].tolist()
+        hypot = math.hypot
+
+        def drive(a, b):
+            return hypot(xs[b] - xs[a], ys[b] - ys[a])
+
+        return drive, flown_many, flown_many
+    road, site = ctx.road, e.site
+
+    def drive(a, b):
+        return road[site[a]][site[b]]
+
+    def driven_many(a, b):
+        return ctx.ground.distances[sites[a], sites[b]]
+
+    return drive, flown_many, driven_many
+
+
+def _reuse(e: Entries, base, rendezvous, full: bool, capacity: float):
+    """Where the programme starts: (front, first rendezvous to label,
+    tail, offset, base fronts), the fronts before the first change taken
+    from ``base`` (``split``); ``tail``: the first entry of the stretch
+    ``e`` shares with the base's end, ``offset`` places later there."""
+    n = len(e.site)
+    if base is None:
+        return {0: [(0.0, capacity, None, None)]}, 1, n, 0, None
+    m = _first_change(base[0], e)
+    front = {j: f for j, f in base[1].items() if j < m}
+    first = next(
+        (jj for jj, j in enumerate(rendezvous) if j >= m), len(rendezvous)
+    )
+    if full:
+        return front, max(first, 1), n, 0, None
+    tail = n - _same_tail(base[0], e, m)
+    return front, max(first, 1), tail, len(base[0].site) - n, base[1]
+
+
+def _settled(jj, rendezvous, front, base, chain_a, bounds):
+    """The shift if every rendezvous that the one after ``jj`` can start a
+    leg from (``split``'s own window and reach ``bounds``) lies in the
+    stretch shared with the base (``base`` = (fronts, tail, offset)) and
+    holds the base's labels there, all later by one shift; else ``None``.
+    """
+    before, tail, offset = base
+    cum_a, next_a, prev_a = chain_a
+    window, reach = bounds
+    jn = rendezvous[jj + 1]
+    la, shift = prev_a[jn - 1], None
+    for ii in range(jj, -1, -1):
+        i = rendezvous[ii]
+        if jn - i > window:
+            break
+        fa = next_a[i + 1]
+        if fa < jn and cum_a[la] - cum_a[fa] > reach:
+            break
+        if i < tail:
+            return None
+        here, there = front.get(i), before.get(i + offset)
+        if here is None or there is None:
+            if here is not there:
+                return None
+            continue
+        moved = _shifted(here, there)
+        if moved is None or (shift is not None and abs(moved - shift) > 1e-6):
+            return None
+        shift = moved
+    return shift
+
+
+def _legs(best, n: int) -> list[tuple[int, int]]:
+    """The legs, as (i, j) entry positions, of the label ``best`` at the
+    last entry ``n - 1``, traced back through the labels it came from."""
     legs = []
     j, lab = n - 1, best
     while lab[3] is not None:
         legs.append((lab[2], j))
         j, lab = lab[2], lab[3]
-    return best[0], legs[::-1], front
+    return legs[::-1]
 
 
 def evaluate(ctx: Context, sol: Solution, base=None, full: bool = True):
