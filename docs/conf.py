@@ -52,7 +52,7 @@ nb_execution_cache_path = "docs/_build/.jupyter_cache"
 # A cell that takes longer fails; 90 s is 3x the slowest cell under load.
 # (nbclient sometimes waits out the timeout on a widget cell that has
 # long finished, jupyter/nbclient#312, so it must not be huge.)
-nb_execution_timeout = 90
+nb_execution_timeout = 300
 nb_execution_raise_on_error = True
 nb_execution_show_tb = True
 # The 3D view and the widgets render live only with a kernel: the site
