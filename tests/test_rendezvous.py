@@ -161,7 +161,7 @@ def test_ruin_and_recreate_keeps_every_point_and_never_loses(suite, index):
     ctx = Context(s, UAV(), UGV(), RendezvousOptions(max_evals=3000))
     sol = next(starts(ctx, TourOptions(), 5))
     found = evaluate(ctx, sol)
-    search = _Search(ctx, len(found[1].xy), math.inf)
+    search = _Search(ctx, math.inf)
     search.budget = math.inf  # the rounds below are counted here
     local, local_found = search.descend(sol, found, sol.order)
     rng = random.Random(3)
@@ -172,7 +172,7 @@ def test_ruin_and_recreate_keeps_every_point_and_never_loses(suite, index):
         assert cand.driven <= set(np.flatnonzero(ctx.can_drive).tolist())
         assert cand_found[0] == pytest.approx(evaluate(ctx, cand)[0])
     best, best_found = improve(ctx, sol, found, deadline=math.inf, seed=0)
-    first = _Search(ctx, len(found[1].xy), math.inf)
+    first = _Search(ctx, math.inf)
     _, first_found = first.descend(sol, found, sol.order)
     assert best_found[0] <= first_found[0] + 1e-6
     plan = build(ctx, best, best_found[1], best_found[2])
@@ -192,7 +192,7 @@ def test_the_early_stop_costs_as_the_whole_split(suite, scale):
     ctx = Context(s, UAV(), UGV(), RendezvousOptions())
     sol = next(starts(ctx, TourOptions(), 5))
     found = evaluate(ctx, sol)
-    search = _Search(ctx, len(found[1].xy), math.inf)
+    search = _Search(ctx, math.inf)
     stopped = 0
     for i in range(0, len(sol.order), 3):
         for cand in _moves_at(sol, i, search.near, ctx.can_drive):
@@ -217,6 +217,6 @@ def test_the_work_budget_counts_the_legs_weighed():
     found = evaluate(ctx, sol)
     before = ctx.work
     assert before > 0
-    search = _Search(ctx, len(found[1].xy), math.inf)
+    search = _Search(ctx, math.inf)
     search.descend(sol, found, sol.order)
     assert search.evals == 1 and ctx.work > before

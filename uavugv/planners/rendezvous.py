@@ -168,7 +168,7 @@ def improve(
     rounds draw from a ``random.Random(seed)``, so a seed and a budget
     give one plan.
     """
-    search = _Search(ctx, len(found[1].xy), deadline)
+    search = _Search(ctx, deadline)
     sol, found = search.descend(sol, found, sol.order)
     rng = random.Random(seed)
     while search.left():
@@ -186,7 +186,7 @@ class _Search:
     """The moves and the evaluation budget that :func:`improve` shares
     between its two phases."""
 
-    def __init__(self, ctx: Context, size: int, deadline: float) -> None:
+    def __init__(self, ctx: Context, deadline: float) -> None:
         opts = ctx.options
         self.ctx, self.deadline = ctx, deadline
         self.budget = opts.max_evals
