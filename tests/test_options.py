@@ -28,7 +28,8 @@ def test_defaults_are_grouped():
     """Every step's parameters sit in its group, with documented values."""
     o = PlannerOptions()
     assert (o.time_limit, o.allow_ride) == (120.0, True)
-    assert (o.cover.time_limit, o.cover.max_sets) == (10.0, 10)
+    assert (o.cover.time_limit, o.cover.max_sets) == (60.0, 10)
+    assert o.cover.work_limit == 20.0
     assert (o.tour.time_limit, o.tour.solution_limit) == (10.0, 300)
     assert (o.sortie.time_limit, o.sortie.solution_limit) == (2.0, 200)
     assert o.leapfrog == LeapfrogOptions(12, 500, 8, 0.95)
@@ -53,7 +54,7 @@ def test_toml_file(tmp_path):
     path.write_text(TOML)
     o = PlannerOptions.from_file(path)
     assert o.time_limit == 45 and o.allow_ride is False
-    assert o.cover.max_sets == 1 and o.cover.time_limit == 10.0
+    assert o.cover.max_sets == 1 and o.cover.time_limit == 60.0
     assert o.leapfrog.max_evals == 50 and o.leapfrog.neighbours == 8
     assert PlannerOptions.from_dict(o.to_dict()) == o
 

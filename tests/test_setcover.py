@@ -58,3 +58,17 @@ def test_cap_on_enumeration():
     result = cpsat_set_cover(cover, max_solutions=2)
     assert result.size == 2 and len(result.alternatives) == 2
     assert not result.complete
+
+
+def test_a_hard_cover_ends_on_its_work_not_the_clock():
+    """A cover too hard for its work limit stops at the same stop sets
+    whatever the wall-time cap and however long the solve took, and says
+    it is not proven (the sets would otherwise depend on the load)."""
+    cover = random_cover(3, n=120, radius=0.15)
+    runs = [
+        cpsat_set_cover(cover, time_limit=t, work_limit=0.05)
+        for t in (30.0, 60.0, 30.0)
+    ]
+    assert not runs[0].optimal
+    assert all(r.alternatives == runs[0].alternatives for r in runs)
+    assert cover[:, list(runs[0].stops)].any(axis=1).all()

@@ -8,7 +8,8 @@ by the step they steer, and loadable from a TOML file.
     exact_up_to = 6          # best: exhaustive search up to 6 points
 
     [cover]                  # set cover (paper-cp)
-    time_limit = 10
+    time_limit = 60          # s, a cap
+    work_limit = 20          # CP-SAT deterministic time: what ends it
     max_sets = 10
 
     [tour]                   # every tour solver call
@@ -76,17 +77,23 @@ class CoverOptions:
     Parameters
     ----------
     time_limit
-        CP-SAT budget, s. Default 10 s.
+        Wall-time cap of CP-SAT, s. Default 60 s.
+    work_limit
+        CP-SAT's deterministic time for all solves of a cover, what
+        normally ends a hard one, so that the stop sets do not depend on
+        the machine's load (about 10 s here). Default 20.
     max_sets
         How many minimum stop sets are enumerated and planned at most.
         Default 10.
     """
 
-    time_limit: float = 10.0
+    time_limit: float = 60.0
+    work_limit: float = 20.0
     max_sets: int = 10
 
     def __post_init__(self) -> None:
         _positive("cover", "time_limit", self.time_limit)
+        _positive("cover", "work_limit", self.work_limit)
         _whole("cover", "max_sets", self.max_sets)
 
 

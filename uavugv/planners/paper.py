@@ -53,6 +53,7 @@ def paper(
         result = cpsat_set_cover(
             cover,
             time_limit=budget.cap(options.cover.time_limit),
+            work_limit=options.cover.work_limit,
             max_solutions=options.cover.max_sets,
         )
     best: Plan | None = None

@@ -125,7 +125,8 @@ def greedy_set_cover(cover: np.ndarray) -> CoverResult:
 def cpsat_set_cover(
     cover: np.ndarray,
     *,
-    time_limit: float = 10.0,
+    time_limit: float = 60.0,
+    work_limit: float = 20.0,
     max_solutions: int = 10,
 ) -> CoverResult:
     """The paper's Eq. 3-7 with CP-SAT, listing minimum stop sets.
@@ -144,12 +145,19 @@ def cpsat_set_cover(
     cover
         (n, K) coverage matrix.
     time_limit
-        Wall-time budget for all solves together, s. Default 10 s.
+        Wall-time cap for all solves together, s. Default 60 s.
+    work_limit
+        CP-SAT's deterministic time for all solves together (its own
+        unit, about half a second of this machine's wall time each).
+        Default 20. This, not the wall time, is what normally ends a
+        hard cover, so that the sets found do not depend on the load.
     max_solutions
         How many minimum sets to list at most. Default 10.
     """
     if not time_limit > 0:
         raise InputError(f"time limit must be positive, got {time_limit!r}")
+    if not work_limit > 0:
+        raise InputError(f"work limit must be positive, got {work_limit!r}")
     if max_solutions < 1:
         raise InputError("max_solutions must be at least 1")
     start = time.perf_counter()
@@ -167,13 +175,19 @@ def cpsat_set_cover(
         model.AddBoolOr(ys)  # Eq. 4
     model.Minimize(sum(x))
 
+    spent = [0.0]  # deterministic time so far
+
     def solve() -> tuple[int, tuple[int, ...] | None]:
         solver = cp_model.CpSolver()
         solver.parameters.num_workers = 1
         solver.parameters.random_seed = 0
         left = time_limit - (time.perf_counter() - start)
         solver.parameters.max_time_in_seconds = max(left, 0.01)
+        solver.parameters.max_deterministic_time = max(
+            work_limit - spent[0], 1e-3
+        )
         status = solver.Solve(model)
+        spent[0] += solver.deterministic_time
         if status in (cp_model.OPTIMAL, cp_model.FEASIBLE):
             chosen = tuple(j for j in range(k) if solver.Value(x[j]))
             return status, chosen
@@ -184,7 +198,8 @@ def cpsat_set_cover(
         # Cannot happen for a valid cover matrix (every point has a
         # covering site), but a time limit can stop the solver first.
         raise InfeasibleError(
-            "CP-SAT found no stop set within the time limit: raise it"
+            "CP-SAT found no stop set within its work or time limit: "
+            "raise cover.work_limit"
         )
     optimal = status == cp_model.OPTIMAL
     found = [best]
