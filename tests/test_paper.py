@@ -61,3 +61,41 @@ def test_subproblem_records_match_the_legs(method):
         assert set(sp.points) <= flown
     assert sum(sp.flights for sp in details.subproblems) == p.metrics.flights
     assert p.stops == details.stops
+
+
+def test_a_shared_block_plans_each_paper_mission_once(tiny_free):
+    """Inside ``shared_paper_plans`` the same scenario, vehicles, options
+    and method give the plan made the first time (no stop set planned
+    again); a copy of the scenario, another method or leaving the block
+    plan afresh, and the shared plan is the one a fresh run makes."""
+    import dataclasses
+
+    from uavugv.planners import paper as framework
+
+    planned = []
+    real = framework.paper_mission
+
+    def counted(*args, **kwargs):
+        planned.append(args[-1])
+        return real(*args, **kwargs)
+
+    fresh = plan(tiny_free, "paper-cp", **FAST)
+    counts = []
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(framework, "paper_mission", counted)
+        with framework.shared_paper_plans():
+            first = plan(tiny_free, "paper-cp", **FAST)
+            counts.append(len(planned))
+            again = plan(tiny_free, "paper-cp", **FAST)
+            counts.append(len(planned))
+            plan(dataclasses.replace(tiny_free), "paper-cp", **FAST)
+            counts.append(len(planned))
+            plan(tiny_free, "paper-greedy", **FAST)
+            counts.append(len(planned))
+        plan(tiny_free, "paper-cp", **FAST)
+        counts.append(len(planned))
+    sets = counts[0]
+    assert sets >= 1
+    assert counts == [sets, sets, 2 * sets, 2 * sets + 1, 3 * sets + 1]
+    assert again.uav_legs == first.uav_legs == fresh.uav_legs
+    assert again.ugv_legs == first.ugv_legs == fresh.ugv_legs

@@ -5,11 +5,17 @@ the two planners exchanging arrival and recharge times.
 ``paper(ground, ..., method)`` runs it for every stop set the cover
 returns (``paper-greedy``: one; ``paper-cp``: every minimum set found)
 and keeps the shortest mission; :func:`paper_mission` plans one stop set.
+Inside :func:`shared_paper_plans` a mission asked for twice (a fleet's
+``best`` asks for the same team's paper mission once inside the one-UAV
+``best`` and once for its squad) is planned once.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -36,6 +42,23 @@ from ..solvers.tour import TourResult, solve_tour
 from .options import Budget, PlannerOptions
 from .timeline import MissionBuilder
 
+#: The plans of the innermost :func:`shared_paper_plans` block, or None.
+_SHARED: ContextVar[dict | None] = ContextVar("shared_paper", default=None)
+
+
+@contextmanager
+def shared_paper_plans() -> Iterator[None]:
+    """Within this block, :func:`paper` plans each mission once: the same
+    scenario object, vehicles, options and method give the plan made the
+    first time (the framework is deterministic, so it is the plan a second
+    run would make). A context variable, so concurrent threads each have
+    their own."""
+    token = _SHARED.set({})
+    try:
+        yield
+    finally:
+        _SHARED.reset(token)
+
 
 def paper(
     ground: Ground,
@@ -45,7 +68,21 @@ def paper(
     budget: Budget,
     method: str,
 ) -> Plan:
-    """The shortest paper-framework mission over the cover's stop sets."""
+    """The shortest paper-framework mission over the cover's stop sets
+    (planned once per :func:`shared_paper_plans` block)."""
+    shared = _SHARED.get()
+    if shared is None:
+        return _paper(ground, uav, ugv, options, budget, method)
+    key = (id(ground.scenario), uav, ugv, options, method)
+    if key in shared and shared[key][0] is ground.scenario:
+        return shared[key][1]
+    plan = _paper(ground, uav, ugv, options, budget, method)
+    # The scenario is kept so that its id is not reused within the block.
+    shared[key] = (ground.scenario, plan)
+    return plan
+
+
+def _paper(ground, uav, ugv, options, budget, method) -> Plan:
     cover = coverage_matrix(ground, uav.coverage_radius * (1 - 1e-8))
     if method == "paper-greedy":
         result = greedy_set_cover(cover)

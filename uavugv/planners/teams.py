@@ -13,7 +13,9 @@ UAVs as a team.
    (``plan_one``, the one-UAV methods). A team of several UAVs flies the
    paper's mission as a squad (:func:`~uavugv.planners.squad.paper_squad`);
    with ``best`` the team keeps the shorter of the squad's mission and the
-   best one-UAV mission with the other UAVs left at home.
+   best one-UAV mission with the other UAVs left at home. The squad's
+   paper mission is the one the one-UAV ``best`` already planned
+   (:func:`~uavugv.planners.paper.shared_paper_plans`), not planned again.
 3. **The fleet plan.** The teams' timelines under the fleet's ids; a UAV
    or UGV no team uses stays at the depot. ``best`` is never slower than
    one UAV with one UGV: with one UGV the one-UAV plan is a candidate of
@@ -43,6 +45,7 @@ from ..model.records import FleetDetails, PaperDetails, TeamRecord
 from ..model.scenario import Scenario
 from ..solvers.bounds import mission_lower_bound
 from .pairs import fly_in_turn, fly_together
+from .paper import shared_paper_plans
 from .squad import depot_sorties, paper_squad, planning_uav
 
 #: Rotations of the sector cuts tried when dividing the points.
@@ -124,6 +127,12 @@ def plan_fleet(
         The one-UAV planner, called as ``plan_one(sub_scenario, method,
         uav=..., ugv=..., **plan_args)``.
     """
+    # The squad asks for the paper mission the one-UAV best already made.
+    with shared_paper_plans():
+        return _plan_fleet(scenario, fleet, method, plan_one, plan_args)
+
+
+def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
     deadline = time.perf_counter() + plan_args["options"].time_limit
     sectors = divide(scenario, fleet, fleet.m)
     plan = _teams_plan(
