@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 
@@ -315,10 +316,7 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
     rho, fixed = uav.recharge.power, uav.recharge.time
     window, keep = ctx.options.window, ctx.options.keep_labels
     rendezvous = [k for k in range(n) if site[k] >= 0]
-    # Entries from ``tail`` on are the base's, ``offset`` places later.
-    front, first, tail, offset, before = _reuse(
-        e, base, rendezvous, full, capacity
-    )
+    front, first, tail = _reuse(e, base, rendezvous, full, capacity)
     chain_a = (cum_a, next_a, prev_a)
     work = 0
     for jj in range(first, len(rendezvous)):
@@ -375,14 +373,17 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
         work += jj - ii
         if labels:
             front[j] = prune_labels(labels, rate, rho, keep)
-        if j >= tail and jj + 1 < len(rendezvous):
+        if j >= tail.start and jj + 1 < len(rendezvous):
             shift = _settled(
-                jj, rendezvous, front, (before, tail, offset), chain_a,
-                (window, reach),
-            )  # fmt: skip
+                jj, rendezvous, front, tail, chain_a, window, reach
+            )
             if shift is not None:
                 ctx.work += work
-                return before[n - 1 + offset][0][0] + shift, None, None
+                return (
+                    tail.fronts[n - 1 + tail.offset][0][0] + shift,
+                    None,
+                    None,
+                )
     ctx.work += work
     if n - 1 not in front:
         return None
@@ -417,34 +418,41 @@ def _distances(ctx: Context, e: Entries):
     return drive, flown_many, driven_many
 
 
+class _Tail(NamedTuple):
+    """The stretch of entries a move left as the base's end: entries from
+    ``start`` on are the base's ``offset`` places later, whose fronts are
+    ``fronts`` (``None``, ``start`` past the end: no stretch to stop on)."""
+
+    start: int
+    offset: int = 0
+    fronts: dict | None = None
+
+
 def _reuse(e: Entries, base, rendezvous, full: bool, capacity: float):
     """Where the programme starts: (front, first rendezvous to label,
-    tail, offset, base fronts), the fronts before the first change taken
-    from ``base`` (``split``); ``tail``: the first entry of the stretch
-    ``e`` shares with the base's end, ``offset`` places later there."""
+    tail), the fronts before the first change taken from ``base``
+    (``split``), and the stretch ``e`` shares with the base's end."""
     n = len(e.site)
     if base is None:
-        return {0: [(0.0, capacity, None, None)]}, 1, n, 0, None
+        return {0: [(0.0, capacity, None, None)]}, 1, _Tail(n)
     m = _first_change(base[0], e)
     front = {j: f for j, f in base[1].items() if j < m}
     first = next(
         (jj for jj, j in enumerate(rendezvous) if j >= m), len(rendezvous)
     )
     if full:
-        return front, max(first, 1), n, 0, None
-    tail = n - _same_tail(base[0], e, m)
-    return front, max(first, 1), tail, len(base[0].site) - n, base[1]
+        return front, max(first, 1), _Tail(n)
+    start = n - _same_tail(base[0], e, m)
+    return front, max(first, 1), _Tail(start, len(base[0].site) - n, base[1])
 
 
-def _settled(jj, rendezvous, front, base, chain_a, bounds):
+def _settled(jj, rendezvous, front, tail: _Tail, chain_a, window, reach):
     """The shift if every rendezvous that the one after ``jj`` can start a
-    leg from (``split``'s own window and reach ``bounds``) lies in the
-    stretch shared with the base (``base`` = (fronts, tail, offset)) and
-    holds the base's labels there, all later by one shift; else ``None``.
+    leg from (``split``'s own ``window`` and ``reach``) lies in the
+    stretch ``tail`` shared with the base and holds the base's labels
+    there, all later by one shift; else ``None``.
     """
-    before, tail, offset = base
     cum_a, next_a, prev_a = chain_a
-    window, reach = bounds
     jn = rendezvous[jj + 1]
     la, shift = prev_a[jn - 1], None
     for ii in range(jj, -1, -1):
@@ -454,9 +462,9 @@ def _settled(jj, rendezvous, front, base, chain_a, bounds):
         fa = next_a[i + 1]
         if fa < jn and cum_a[la] - cum_a[fa] > reach:
             break
-        if i < tail:
+        if i < tail.start:
             return None
-        here, there = front.get(i), before.get(i + offset)
+        here, there = front.get(i), tail.fronts.get(i + tail.offset)
         if here is None or there is None:
             if here is not there:
                 return None
