@@ -73,13 +73,13 @@ def paper(
     shared = _SHARED.get()
     if shared is None:
         return _paper(ground, uav, ugv, options, budget, method)
+    # Keyed by the scenario's id: the scenario is kept beside its plan, so
+    # that no other scenario can take that id within the block.
     key = (id(ground.scenario), uav, ugv, options, method)
-    if key in shared and shared[key][0] is ground.scenario:
-        return shared[key][1]
-    plan = _paper(ground, uav, ugv, options, budget, method)
-    # The scenario is kept so that its id is not reused within the block.
-    shared[key] = (ground.scenario, plan)
-    return plan
+    if key not in shared:
+        plan = _paper(ground, uav, ugv, options, budget, method)
+        shared[key] = (ground.scenario, plan)
+    return shared[key][1]
 
 
 def _paper(ground, uav, ugv, options, budget, method) -> Plan:

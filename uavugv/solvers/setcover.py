@@ -175,19 +175,20 @@ def cpsat_set_cover(
         model.AddBoolOr(ys)  # Eq. 4
     model.Minimize(sum(x))
 
-    spent = [0.0]  # deterministic time so far
+    spent = 0.0  # deterministic time so far
 
     def solve() -> tuple[int, tuple[int, ...] | None]:
+        nonlocal spent
         solver = cp_model.CpSolver()
         solver.parameters.num_workers = 1
         solver.parameters.random_seed = 0
         left = time_limit - (time.perf_counter() - start)
         solver.parameters.max_time_in_seconds = max(left, 0.01)
         solver.parameters.max_deterministic_time = max(
-            work_limit - spent[0], 1e-3
+            work_limit - spent, 1e-3
         )
         status = solver.Solve(model)
-        spent[0] += solver.deterministic_time
+        spent += solver.deterministic_time
         if status in (cp_model.OPTIMAL, cp_model.FEASIBLE):
             chosen = tuple(j for j in range(k) if solver.Value(x[j]))
             return status, chosen
