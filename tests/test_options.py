@@ -57,6 +57,9 @@ def test_toml_file(tmp_path):
     assert o.cover.max_sets == 1 and o.cover.time_limit == 60.0
     assert o.leapfrog.max_evals == 50 and o.leapfrog.neighbours == 8
     assert PlannerOptions.from_dict(o.to_dict()) == o
+    assert o.workers == 1  # the Python API plans a fleet's teams in turn
+    on_cores = PlannerOptions.from_file(path, base=PlannerOptions(workers=0))
+    assert on_cores.workers == 0 and on_cores.cover.max_sets == 1
 
 
 @pytest.mark.parametrize(
@@ -68,6 +71,7 @@ def test_toml_file(tmp_path):
         ("[tour]\nsolution_limit = 0.5", "whole number"),
         ("cover = 3", r"\[cover\] must be a table"),
         ("allow_ride = 'yes'", "true or false"),
+        ("workers = -1", "whole number >= 0"),
     ],
 )
 def test_bad_toml_is_one_line(tmp_path, text, message):

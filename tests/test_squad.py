@@ -12,7 +12,13 @@ from uavugv.model.fleet import Fleet
 from uavugv.model.legs import Mode
 from uavugv.planners.squad import UavTrack, schedule_round_trips
 
-FAST = {"time_limit": 20.0, "sortie_time_limit": 0.5}
+# A tenth of the meet-anywhere search's evaluations: the properties
+# tested hold for any budget, and no time limit binds.
+FAST = {
+    "time_limit": 20.0,
+    "sortie_time_limit": 0.5,
+    "rendezvous_max_evals": 3000,
+}
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,13 @@ from uavugv.planners import teams as teams_module
 from uavugv.planners.teams import divide
 from uavugv.solvers.bounds import fleet_lower_bound, mission_lower_bound
 
-FAST = {"time_limit": 20.0, "sortie_time_limit": 0.5}
+# A tenth of the meet-anywhere search's evaluations: the properties
+# tested hold for any budget, and no time limit binds.
+FAST = {
+    "time_limit": 20.0,
+    "sortie_time_limit": 0.5,
+    "rendezvous_max_evals": 3000,
+}
 
 
 @pytest.fixture(scope="module")
@@ -118,3 +124,17 @@ def test_fleets_on_a_road_the_search_cut_verify():
         p = plan(s, "best", uavs=k, ugvs=m, **FAST)
         assert_valid(p)
         assert len(p.scenario.road.nodes) >= len(s.road.nodes)
+
+
+def test_teams_planned_in_processes_are_the_serial_plans(scenario):
+    """Two UGVs' teams and the one-pair plan ``best`` weighs against them,
+    planned in spawned processes: the same plan file as one after
+    another (each team's budgets are counts, not seconds)."""
+    serial = plan(scenario, "best", uavs=2, ugvs=2, workers=1, **FAST)
+    spread = plan(scenario, "best", uavs=2, ugvs=2, workers=3, **FAST)
+    assert_valid(spread)
+    a, b = serial.to_dict(), spread.to_dict()
+    for d in (a, b):
+        del d["metrics"]["compute_time"]
+        d["info"].pop("compute_time", None)
+    assert a == b

@@ -244,17 +244,19 @@ def cmd_reproduce(args) -> int:
 
 
 def _options(args) -> PlannerOptions:
-    """The planner options: the ``--config`` file, then the flags given."""
-    options = (
-        PlannerOptions.from_file(args.config)
-        if args.config
-        else PlannerOptions()
-    )
+    """The planner options: the defaults of the command line (a fleet's
+    teams on every core: the entry point guards its main, as spawned
+    processes need), then the ``--config`` file, then the flags given."""
+    options = PlannerOptions(workers=0)
+    if args.config:
+        options = PlannerOptions.from_file(args.config, base=options)
     changes = {}
     if args.time_limit is not None:
         changes["time_limit"] = args.time_limit
     if args.no_ride:
         changes["allow_ride"] = False
+    if args.workers is not None:
+        changes["workers"] = args.workers
     return options.with_overrides(**changes)
 
 
@@ -293,6 +295,13 @@ def _plan_parser(sub) -> None:
         "--no-ride",
         action="store_true",
         help="forbid the UAV to ride on the UGV",
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="processes that plan a fleet's teams at once (default 0: one "
+        "per core; 1: one after another; the same plan either way)",
     )
     p.add_argument("--out", metavar="PLAN.json", help="write the plan")
     p.add_argument(

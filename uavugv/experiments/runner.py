@@ -125,6 +125,9 @@ def run_task(work: dict) -> dict:
             work["method"],
             uav=uav,
             time_limit=work["time_limit"],
+            # The runner's jobs use the cores: each task plans in one
+            # process, so its compute time is one core's.
+            workers=1,
             uavs=k,
             ugvs=m,
             chargers=c,

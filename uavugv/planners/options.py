@@ -6,6 +6,7 @@ by the step they steer, and loadable from a TOML file.
     time_limit = 60          # s, the whole planning
     allow_ride = true
     exact_up_to = 6          # best: exhaustive search up to 6 points
+    workers = 1              # processes for a fleet's teams; 0: a core each
 
     [cover]                  # set cover (paper-cp)
     time_limit = 60          # s, a cap
@@ -261,6 +262,16 @@ class PlannerOptions:
         spanning several UGV moves included), so that on tiny scenarios it
         is optimal in that plan space. 0 turns it off. Default 6 (about 2 s
         at 6 points).
+    workers
+        Processes that plan a fleet's teams at once (the teams of several
+        UGVs, and the one-pair plan ``best`` weighs against them): 1, the
+        default, plans them one after another; 0 starts one per core (as
+        ``uavugv plan`` does). The plans are the same either way (each
+        team's budgets are counts, not seconds). The processes are
+        spawned, so a script that plans with ``workers != 1`` does so under
+        ``if __name__ == "__main__":`` (notebooks need nothing); a
+        daemonic process (a Dask worker) always plans its teams one after
+        another.
     cover, tour, sortie, leapfrog, rendezvous
         The parameters of each step; see their classes.
     """
@@ -268,6 +279,7 @@ class PlannerOptions:
     time_limit: float = 120.0
     allow_ride: bool = True
     exact_up_to: int = 6
+    workers: int = 1
     cover: CoverOptions = field(default_factory=CoverOptions)
     tour: TourOptions = field(default_factory=TourOptions)
     sortie: SortieOptions = field(default_factory=SortieOptions)
@@ -284,6 +296,12 @@ class PlannerOptions:
         if e > 7:
             raise InputError(
                 f"exact_up_to is at most 7 (the search is factorial), got {e}"
+            )
+        w = self.workers
+        if not (isinstance(w, int) and not isinstance(w, bool) and w >= 0):
+            raise InputError(
+                f"workers must be a whole number >= 0 (0: one per core), "
+                f"got {w!r}"
             )
         if not isinstance(self.allow_ride, bool):
             raise InputError(
@@ -327,8 +345,11 @@ class PlannerOptions:
         return asdict(self)
 
     @staticmethod
-    def from_dict(data: dict, where: str = "options") -> PlannerOptions:
-        """Options from a dict of the TOML file's shape."""
+    def from_dict(
+        data: dict, where: str = "options", base: PlannerOptions | None = None
+    ) -> PlannerOptions:
+        """Options from a dict of the TOML file's shape; what it leaves out
+        is ``base``'s (default: the defaults)."""
         top, groups = {}, {}
         for key, value in data.items():
             if key in _GROUPS:
@@ -349,11 +370,12 @@ class PlannerOptions:
                     f"{where}: unknown option {key!r}; known: "
                     f"{', '.join(sorted(_FIELDS))}"
                 )
-        return PlannerOptions(**top, **groups)
+        return replace(base or PlannerOptions(), **top, **groups)
 
     @staticmethod
-    def from_file(path) -> PlannerOptions:
-        """Options from a TOML file (module docstring)."""
+    def from_file(path, base: PlannerOptions | None = None) -> PlannerOptions:
+        """Options from a TOML file (module docstring); what it leaves out
+        is ``base``'s (default: the defaults)."""
         path = Path(path)
         try:
             data = tomllib.loads(path.read_text(encoding="utf-8"))
@@ -363,7 +385,7 @@ class PlannerOptions:
             raise InputError(f"{path}: cannot read ({exc})") from None
         except tomllib.TOMLDecodeError as exc:
             raise InputError(f"{path}: not valid TOML ({exc})") from None
-        return PlannerOptions.from_dict(data, where=str(path))
+        return PlannerOptions.from_dict(data, where=str(path), base=base)
 
 
 _FIELDS = {f.name for f in fields(PlannerOptions)}

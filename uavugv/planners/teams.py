@@ -46,6 +46,7 @@ from ..model.scenario import Scenario
 from ..solvers.bounds import mission_lower_bound
 from .pairs import fly_in_turn, fly_together
 from .paper import shared_paper_plans
+from .processes import in_processes, process_count
 from .squad import depot_sorties, paper_squad, planning_uav
 
 #: Rotations of the sector cuts tried when dividing the points.
@@ -135,36 +136,66 @@ def plan_fleet(
 def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
     deadline = time.perf_counter() + plan_args["options"].time_limit
     sectors = divide(scenario, fleet, fleet.m)
-    plan = _teams_plan(
-        scenario, fleet, method, plan_one, sectors, plan_args, deadline
-    )
-    if method != "best" or fleet.m == 1 or scenario.n_points == 0:
+    whole = None
+    if method == "best" and fleet.m > 1 and scenario.n_points > 0:
+        lead = max(range(fleet.k), key=lambda i: (fleet.uavs[i].range, -i))
+        whole = Team(0, (lead,), tuple(range(scenario.n_points)))
+    teams = sectors + ((whole,) if whole is not None else ())
+    workers = process_count(plan_args["options"].workers, len(teams))
+    if workers > 1:
+        # Every team at once, the whole-scenario pair too (speculatively:
+        # below, it is kept only where it is shorter, which its lower
+        # bound would have ruled out as the serial path does). A team's
+        # deadline travels as the seconds left: process clocks differ.
+        job = (scenario, fleet, method, plan_one, plan_args, _left(deadline))
+        planned = in_processes(
+            _team_job, [(team, *job) for team in teams], workers
+        )
+    else:
+        planned = [
+            _plan_team(
+                scenario, fleet, team, method, plan_one, plan_args, deadline
+            )
+            for team in sectors
+        ]
+    plan = _teams_plan(scenario, fleet, method, planned[: len(sectors)])
+    if whole is None:
         return plan
-    lead = max(range(fleet.k), key=lambda i: (fleet.uavs[i].range, -i))
-    bound = mission_lower_bound(scenario, fleet.uavs[lead], fleet.ugvs[0])
-    if bound.bound >= plan.mission_time:
-        return plan  # no plan of that one pair can be faster
-    alone = (Team(0, (lead,), tuple(range(scenario.n_points))),)
-    one = _teams_plan(
-        scenario, fleet, method, plan_one, alone, plan_args, deadline
-    )
+    if workers <= 1:
+        bound = mission_lower_bound(
+            scenario, fleet.uavs[whole.uavs[0]], fleet.ugvs[0]
+        )
+        if bound.bound >= plan.mission_time:
+            return plan  # no plan of that one pair can be faster
+        planned.append(
+            _plan_team(
+                scenario, fleet, whole, method, plan_one, plan_args, deadline
+            )
+        )
+    one = _teams_plan(scenario, fleet, method, planned[len(sectors) :])
     return one if one.mission_time < plan.mission_time - 1e-9 else plan
+
+
+def _team_job(team, scenario, fleet, method, plan_one, plan_args, left):
+    """One team's plan in a process of its own, ``left`` seconds before
+    the deadline, its paper missions shared within it."""
+    deadline = time.perf_counter() + left
+    with shared_paper_plans():
+        return _plan_team(
+            scenario, fleet, team, method, plan_one, plan_args, deadline
+        )
 
 
 def _left(deadline: float) -> float:
     return deadline - time.perf_counter()
 
 
-def _teams_plan(
-    scenario, fleet, method, plan_one, teams, plan_args, deadline
-) -> FleetPlan:
-    """The fleet plan of ``teams`` (a team each), the rest at home."""
+def _teams_plan(scenario, fleet, method, planned) -> FleetPlan:
+    """The fleet plan of the ``planned`` teams (``_plan_team``'s results),
+    every other vehicle at home."""
     legs: dict[str, tuple[Leg, ...]] = {}
     records, stops, roads = [], [], []
-    for team in teams:
-        team_legs, record, team_stops, road = _plan_team(
-            scenario, fleet, team, method, plan_one, plan_args, deadline
-        )
+    for team_legs, record, team_stops, road in planned:
         legs.update(team_legs)
         records.append(record)
         stops += team_stops

@@ -1,0 +1,59 @@
+"""Planning work in spawned processes: how many, and a script that
+forgets the main guard is told how to fix it."""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import subprocess
+import sys
+import types
+
+from uavugv.planners.processes import process_count
+
+
+def test_process_count(monkeypatch):
+    """No more processes than teams, one per core for 0, and none in a
+    daemonic process (a Dask worker may not start any)."""
+    assert process_count(0, 1) == 1
+    assert process_count(1, 3) == 1
+    assert process_count(2, 3) == 2
+    assert process_count(5, 3) == 3
+    assert process_count(0, 3) == min(os.cpu_count() or 1, 3)
+    daemon = types.SimpleNamespace(daemon=True)
+    monkeypatch.setattr(multiprocessing, "current_process", lambda: daemon)
+    assert process_count(2, 3) == 1
+
+
+def test_an_unguarded_script_is_told_how_to_plan_in_processes(tmp_path):
+    """A script that plans a fleet in processes at import time (the
+    spawned processes run it again) ends with the one-line error saying
+    how to fix it, not with a crash of the process pool."""
+    script = tmp_path / "unguarded.py"
+    script.write_text(
+        "import uavugv\n"
+        "s = uavugv.free_scenario('small', 6, seed=1)\n"
+        "try:\n"
+        "    uavugv.plan(s, 'paper-greedy', uavs=2, ugvs=2, workers=2)\n"
+        "except uavugv.InputError as exc:\n"
+        "    print('refused:', exc)\n"
+    )
+    done = subprocess.run(
+        [sys.executable, str(script)], capture_output=True, text=True,
+        timeout=300,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "refused:" in done.stdout and "__main__" in done.stdout
+    guarded = tmp_path / "guarded.py"
+    guarded.write_text(
+        "import uavugv\n"
+        "if __name__ == '__main__':\n"
+        "    s = uavugv.free_scenario('small', 6, seed=1)\n"
+        "    p = uavugv.plan(s, 'paper-greedy', uavs=2, ugvs=2, workers=2)\n"
+        "    print('valid' if uavugv.verify(p).ok else 'invalid')\n"
+    )
+    done = subprocess.run(
+        [sys.executable, str(guarded)], capture_output=True, text=True,
+        timeout=300,
+    )  # fmt: skip
+    assert done.stdout.strip() == "valid", done.stderr[-2000:]
