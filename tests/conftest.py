@@ -13,6 +13,37 @@ from uavugv import RoadNetwork, Scenario
 # The tests import their shared helpers as ``from helpers import ...``.
 sys.path.insert(0, str(Path(__file__).parent))
 
+#: The files that take longest (minutes: a fresh install, the site built
+#: with its notebooks, the README's blocks), started first so that the
+#: workers (``-n auto --dist loadfile``, without xdist's reordering by test
+#: count, which would start these few-test files last) end together; the
+#: others follow in their usual order.
+SLOW_FIRST = (
+    "tests/test_api.py",
+    "tests/test_readme_blocks.py",
+    "tests/test_site.py",
+    "tests/test_pairs.py",
+    "tests/test_reference_plans.py",
+    "tests/test_rendezvous.py",
+    "tests/test_readme.py",
+    "tests/test_cli.py",
+    "tests/test_properties.py",
+    "tests/test_browser.py",
+    "tests/test_teams.py",
+    "notebooks/09_fleets.ipynb",
+)
+
+
+def pytest_collection_modifyitems(config, items):
+    rank = {name: k for k, name in enumerate(SLOW_FIRST)}
+    order = {id(item): k for k, item in enumerate(items)}
+
+    def key(item):
+        name = item.nodeid.split("::", 1)[0]
+        return (rank.get(name, len(rank)), order[id(item)])
+
+    items.sort(key=key)
+
 
 @pytest.fixture
 def four_points() -> Scenario:
