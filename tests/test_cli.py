@@ -122,18 +122,6 @@ def test_malformed_scenario_file(tmp_path):
     assert "Traceback" not in r.stderr
 
 
-def test_demo_writes_verified_plans(tmp_path):
-    """The main job plans the medium scenario three ways, all valid."""
-    r = run("demo", "--out", str(tmp_path), "--time-limit", "60")
-    assert r.returncode == 0, r.stderr
-    for method in ("ugv-only", "paper-greedy", "paper-cp", "best"):
-        assert (tmp_path / f"plan-{method}.json").exists()
-        assert method in r.stdout
-    assert r.stdout.count(": valid") == 4
-    assert (tmp_path / "mission.png").stat().st_size > 10_000
-    assert "__VISER_EMBED_DATA__" in (tmp_path / "mission.html").read_text()
-
-
 def test_plan_writes_views(tmp_path):
     """--html and --plot write the 3D page and the 2D figure."""
     html, png = tmp_path / "v" / "s.html", tmp_path / "v" / "m.png"
@@ -246,5 +234,7 @@ def test_progress_on_a_terminal_only(tmp_path):
     text = seen.decode(errors="replace")
     assert "planning:" in text and "of 15 s" in text
     assert "best so far" in text and " min (" in text
-    piped = run("plan", "small", "--seed", "2", "--time-limit", "15")
+    # In a pipe (any method: the same display decides by its stream).
+    piped = run("plan", "small", "--seed", "2", "--method", "paper-greedy")
+    assert piped.returncode == 0 and "paper-greedy" in piped.stdout
     assert "planning:" not in piped.stderr

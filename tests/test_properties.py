@@ -17,7 +17,14 @@ SETTINGS = settings(
     suppress_health_check=[HealthCheck.too_slow],
     derandomize=True,
 )
-FAST = {"time_limit": 20, "sortie_time_limit": 0.3, "cover_max_sets": 2}
+# Small deterministic budgets (a tenth of the meet-anywhere search's
+# evaluations): the properties tested hold for any budget.
+FAST = {
+    "time_limit": 20,
+    "sortie_time_limit": 0.3,
+    "cover_max_sets": 2,
+    "rendezvous_max_evals": 3000,
+}
 
 
 @st.composite

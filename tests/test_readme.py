@@ -47,5 +47,7 @@ def test_the_quick_start_main_job_runs_on_a_fresh_copy(clone):
     for method in METHODS:  # the README says: every method, verified
         verified(out_dir / f"plan-{method}.json")
         assert method in out
-    for name in ("scenario.json", "mission.png", "mission.html"):
-        assert (out_dir / name).exists(), name
+    assert out.count(": valid") == len(METHODS)
+    assert (out_dir / "scenario.json").exists()
+    assert (out_dir / "mission.png").stat().st_size > 10_000
+    assert "__VISER_EMBED_DATA__" in (out_dir / "mission.html").read_text()

@@ -44,4 +44,5 @@ def test_every_other_block_runs_in_the_copy(clone):
     cluster = sorted(p.name for p in (clone / "repro-cluster").rglob("*.json"))
     assert local == cluster and local
     assert (clone / "mission.geojson").exists()
-    assert (clone / "sweep-out" / "sweep.csv").exists()
+    sweep = (clone / "sweep-out" / "sweep.csv").read_text().splitlines()
+    assert len(sweep) == 1 + 2 * 2, sweep  # 2 capacities, 2 methods
