@@ -71,3 +71,12 @@ def tiny_free(request) -> Scenario:
     return Scenario(
         (8000.0, 8000.0), rng.uniform(0, 16000, (7, 2)), name="tiny"
     )
+
+
+@pytest.fixture(scope="module")
+def clone(tmp_path_factory) -> Path:
+    """A copy of the repository's tracked files, as a fresh clone holds
+    them (one per test module: the README tests run in it)."""
+    from readme_copy import copy_of_the_repository
+
+    return copy_of_the_repository(tmp_path_factory)

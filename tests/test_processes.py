@@ -25,35 +25,37 @@ def test_process_count(monkeypatch):
     assert process_count(2, 3) == 1
 
 
-def test_an_unguarded_script_is_told_how_to_plan_in_processes(tmp_path):
-    """A script that plans a fleet in processes at import time (the
-    spawned processes run it again) ends with the one-line error saying
-    how to fix it, not with a crash of the process pool."""
-    script = tmp_path / "unguarded.py"
-    script.write_text(
-        "import uavugv\n"
-        "s = uavugv.free_scenario('small', 6, seed=1)\n"
-        "try:\n"
-        "    uavugv.plan(s, 'paper-greedy', uavs=2, ugvs=2, workers=2)\n"
-        "except uavugv.InputError as exc:\n"
-        "    print('refused:', exc)\n"
-    )
-    done = subprocess.run(
+def _run(script, text: str) -> subprocess.CompletedProcess:
+    """Run ``text`` as the script ``script``, in a fresh interpreter."""
+    script.write_text(text)
+    return subprocess.run(
         [sys.executable, str(script)], capture_output=True, text=True,
         timeout=300,
     )  # fmt: skip
+
+
+#: A fleet planned in two processes, as a line of a script.
+PLAN = (
+    "uavugv.plan(uavugv.free_scenario('small', 6, seed=1), "
+    "'paper-greedy', uavs=2, ugvs=2, workers=2)"
+)
+
+
+def test_an_unguarded_script_is_told_how_to_plan_in_processes(tmp_path):
+    """A script that plans a fleet in processes at import time (the
+    spawned processes run it again) ends with the one-line error saying
+    how to fix it, not with a crash of the process pool; guarded, the
+    same script plans."""
+    done = _run(
+        tmp_path / "unguarded.py",
+        f"import uavugv\ntry:\n    {PLAN}\n"
+        "except uavugv.InputError as exc:\n    print('refused:', exc)\n",
+    )
     assert done.returncode == 0, done.stderr[-2000:]
     assert "refused:" in done.stdout and "__main__" in done.stdout
-    guarded = tmp_path / "guarded.py"
-    guarded.write_text(
-        "import uavugv\n"
-        "if __name__ == '__main__':\n"
-        "    s = uavugv.free_scenario('small', 6, seed=1)\n"
-        "    p = uavugv.plan(s, 'paper-greedy', uavs=2, ugvs=2, workers=2)\n"
-        "    print('valid' if uavugv.verify(p).ok else 'invalid')\n"
+    done = _run(
+        tmp_path / "guarded.py",
+        f"import uavugv\nif __name__ == '__main__':\n    p = {PLAN}\n"
+        "    print('valid' if uavugv.verify(p).ok else 'invalid')\n",
     )
-    done = subprocess.run(
-        [sys.executable, str(guarded)], capture_output=True, text=True,
-        timeout=300,
-    )  # fmt: skip
     assert done.stdout.strip() == "valid", done.stderr[-2000:]

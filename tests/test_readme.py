@@ -5,23 +5,14 @@ start's main job sets itself up and plans (every other block:
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import pytest
 from readme_copy import (
     BLOCKS,
     ROOT,
     bash,
     commands,
-    copy_of_the_repository,
     environment,
     verified,
 )
-
-
-@pytest.fixture(scope="module")
-def clone(tmp_path_factory) -> Path:
-    return copy_of_the_repository(tmp_path_factory)
 
 
 def test_the_quick_start_is_two_commands_and_ci_runs_the_second():

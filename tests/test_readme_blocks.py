@@ -7,19 +7,12 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import pytest
 from readme_copy import (
     BLOCKS,
     bash,
-    copy_of_the_repository,
     environment,
     verified,
 )
-
-
-@pytest.fixture(scope="module")
-def clone(tmp_path_factory) -> Path:
-    return copy_of_the_repository(tmp_path_factory)
 
 
 def test_every_other_block_runs_in_the_copy(clone):
