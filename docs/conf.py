@@ -14,6 +14,8 @@ runs this build (``tests/test_site.py``).
 
 from __future__ import annotations
 
+import os
+
 import uavugv
 
 project = "uavugv"
@@ -54,6 +56,14 @@ nb_execution_cache_path = "docs/_build/.jupyter_cache"
 # long finished, jupyter/nbclient#312, so it must not be huge.)
 nb_execution_timeout = 300
 nb_execution_raise_on_error = True
+# Tutorials not executed (their names, comma-separated, in the environment
+# variable UAVUGV_DOCS_NOT_EXECUTED): the test suite runs every notebook
+# already (nbval), and its site build skips the ones that plan for long.
+nb_execution_excludepatterns = [
+    f"notebooks/{name}.ipynb"
+    for name in os.environ.get("UAVUGV_DOCS_NOT_EXECUTED", "").split(",")
+    if name
+]
 nb_execution_show_tb = True
 # The 3D view and the widgets render live only with a kernel: the site
 # shows their text form.

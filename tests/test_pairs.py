@@ -78,8 +78,11 @@ SCENARIOS = {
 
 @pytest.fixture(scope="module", params=sorted(SCENARIOS))
 def one(request):
-    """A one-UAV `best` mission to share."""
-    return uavugv.plan(SCENARIOS[request.param](), "best", time_limit=60)
+    """A one-UAV `best` mission to share (a tenth of the meet-anywhere
+    search's evaluations: any mission will do)."""
+    return uavugv.plan(
+        SCENARIOS[request.param](), "best", rendezvous_max_evals=3000
+    )
 
 
 def _fleet_plan(one, share, k, chargers):
@@ -122,12 +125,13 @@ def test_shared_missions_verify_and_visit_every_point(one, how, k, chargers):
 def test_best_for_two_uavs_is_at_least_as_fast_as_their_shared_mission():
     """`best` for 2 UAVs and 2 chargers is valid and no slower than one
     UAV or than that UAV's mission flown together, which is faster here
-    (budgets generous enough that no time limit binds, so the fleet's
-    one-UAV plan is the same plan)."""
+    (a time limit that does not bind, so the fleet's one-UAV plan is the
+    same plan; a tenth of the meet-anywhere search's evaluations)."""
     scenario = uavugv.free_scenario("small", 20, seed=5)
-    single = uavugv.plan(scenario, "best", time_limit=60)
+    budget = {"time_limit": 60, "rendezvous_max_evals": 3000}
+    single = uavugv.plan(scenario, "best", **budget)
     together = _fleet_plan(single, fly_together, 2, 2)
-    pair = uavugv.plan(scenario, "best", time_limit=60, uavs=2, chargers=2)
+    pair = uavugv.plan(scenario, "best", uavs=2, chargers=2, **budget)
     assert uavugv.verify(pair).ok, str(uavugv.verify(pair))
     assert together.mission_time < single.mission_time - 1.0
     assert pair.mission_time <= together.mission_time + 1e-6

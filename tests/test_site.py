@@ -4,6 +4,7 @@ the tutorials executed, and a broken cross-reference fails the build."""
 
 from __future__ import annotations
 
+import os
 import re
 import subprocess
 import sys
@@ -15,21 +16,40 @@ ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
 
 
-def _sphinx(src: Path, conf: Path, out: Path, *options: str):
+def _sphinx(src: Path, conf: Path, out: Path, *options: str, env=None):
     return subprocess.run(
         [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q",
          "-c", str(conf), "-d", str(out / ".doctrees"), *options,
          str(src), str(out)],
         cwd=src, capture_output=True, text=True,
+        env=None if env is None else {**os.environ, **env},
     )  # fmt: skip
+
+
+#: The tutorials that plan for tens of seconds. The suite runs every cell
+#: of every notebook already (nbval), so the site test does not run these a
+#: second time; the others are executed at build time, as the real build
+#: executes all (their outputs are the same kinds: text, figures, widgets
+#: and 3D views in their text form).
+PLANNING = (
+    "01_quickstart",
+    "09_fleets",
+    "10_real_map",
+    "11_best",
+    "12_sweeps",
+)
+EXECUTED = [n for n in NOTEBOOKS if n not in PLANNING]
 
 
 @pytest.fixture(scope="module")
 def site(tmp_path_factory) -> Path:
     """The site built as CI builds it, the notebooks executed afresh (no
-    cache from an earlier build)."""
+    cache from an earlier build) but for :data:`PLANNING`."""
     out = tmp_path_factory.mktemp("site")
-    done = _sphinx(ROOT, ROOT / "docs", out, "-D", "nb_execution_mode=force")
+    done = _sphinx(
+        ROOT, ROOT / "docs", out, "-D", "nb_execution_mode=force",
+        env={"UAVUGV_DOCS_NOT_EXECUTED": ",".join(PLANNING)},
+    )  # fmt: skip
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-6000:]
     return out
 
@@ -82,16 +102,21 @@ def test_the_command_line_page_lists_every_sub_command(site):
 
 def test_the_tutorials_carry_their_outputs(site):
     """Executed at build time: each tutorial page shows printed output,
-    and the ones that plot show their figures."""
-    for name in NOTEBOOKS:
+    and the ones that plot show their figures; a tutorial left out of the
+    execution is still a page, without outputs."""
+    assert set(PLANNING) < set(NOTEBOOKS) and len(EXECUTED) >= 6
+    for name in EXECUTED:
         html = (site / "notebooks" / f"{name}.html").read_text()
         assert "cell_output" in html, name
     plotted = [
         n
-        for n in NOTEBOOKS
+        for n in EXECUTED
         if "<img" in (site / "notebooks" / f"{n}.html").read_text()
     ]
-    assert len(plotted) >= 9, plotted
+    assert len(plotted) >= 5, plotted
+    for name in PLANNING:
+        html = (site / "notebooks" / f"{name}.html").read_text()
+        assert "cell_output" not in html, name
 
 
 def test_a_broken_cross_reference_fails_the_build(tmp_path):
