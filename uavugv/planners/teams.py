@@ -23,6 +23,12 @@ UAVs as a team.
    plan (the UAV of most range on the first UGV, every other vehicle at
    home), which costs one more one-UAV plan of the whole scenario unless
    that pair's lower bound already exceeds the sectors' mission.
+
+With ``options.workers != 1`` the teams of several UGVs, and that one-pair
+plan (speculatively: it is kept only where it is shorter, which its bound
+would not have ruled out), are planned at once, a spawned process each
+(:mod:`uavugv.planners.processes`): the same plan as one after another,
+unless the time limit cuts a team short.
 """
 
 from __future__ import annotations
