@@ -1,6 +1,7 @@
 """The documentation site builds with warnings as errors: every page, the
 API reference from the docstrings, the command line from the parser and
-the tutorials executed, and a broken cross-reference fails the build."""
+the tutorials executed (but for those that plan for long, which nbval
+runs), and a broken cross-reference fails the build."""
 
 from __future__ import annotations
 

@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 import pytest
-from helpers import assert_valid
+from helpers import assert_valid, without_timings
 
 from uavugv import free_scenario, plan, road_scenario
 from uavugv.model.fleet import Fleet
@@ -133,8 +133,6 @@ def test_teams_planned_in_processes_are_the_serial_plans(scenario):
     serial = plan(scenario, "best", uavs=2, ugvs=2, workers=1, **FAST)
     spread = plan(scenario, "best", uavs=2, ugvs=2, workers=3, **FAST)
     assert_valid(spread)
-    a, b = serial.to_dict(), spread.to_dict()
-    for d in (a, b):
-        del d["metrics"]["compute_time"]
-        d["info"].pop("compute_time", None)
-    assert a == b
+    assert without_timings(spread.to_dict()) == without_timings(
+        serial.to_dict()
+    )
