@@ -20,9 +20,16 @@ TIMINGS = frozenset({"seconds", "compute_time"})
 
 
 def assert_valid(plan):
-    """The plan passes the verifier and visits every point."""
+    """The plan passes the verifier, visits every point, and is no shorter
+    than the lower bound it records (every plan a test makes checks the
+    bound once more)."""
     report = verify(plan)
     assert report.ok, str(report)
+    bound = plan.info.lower_bound
+    if bound is not None:
+        assert bound.bound <= plan.mission_time * (1 + 1e-9), (
+            f"bound {bound} above the mission {plan.mission_time}"
+        )
     seen = set()
     timelines = (
         plan.legs.values()

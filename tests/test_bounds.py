@@ -1,5 +1,5 @@
 """The lower bound: valid below exact tours and exhaustive optima, and
-the larger of its two parts."""
+the largest of its parts."""
 
 import itertools
 
@@ -38,7 +38,7 @@ def test_bound_below_the_exhaustive_optimum(seed):
     exact = exhaustive(Ground.of(s), uav, ugv)
     bound = mission_lower_bound(s, uav, ugv)
     assert 0 < bound.bound <= exact.mission_time + 1e-9
-    assert bound.bound == max(bound.farthest, bound.tour)
+    assert bound.bound == max(bound.farthest, bound.tour, bound.standing)
 
 
 def test_farthest_point_round_trip():

@@ -23,7 +23,7 @@ from ..model.io import scenario_from_dict, scenario_to_dict
 from ..model.mission import load_plan
 from ..model.vehicles import UAV, RechargeModel
 from ..planners.api import METHODS, plan
-from ..solvers.bounds import mission_lower_bound
+from ..solvers.bounds import fleet_lower_bound, mission_lower_bound
 from ..verify import verify
 from .suites import SCALES, SUITES, load
 
@@ -64,8 +64,13 @@ def _row(task: dict, p=None, reason: str = "") -> dict:
         )
         return row
     m = p.metrics
-    known = p.info.lower_bound  # always set for fleets
-    bound = (known or mission_lower_bound(p.scenario, p.uav, p.ugv)).bound
+    # The bound of this release, not the one a plan file may record from
+    # an older one (a resumed run reads plans written before).
+    if hasattr(p, "fleet"):
+        vehicles = (p.fleet.uavs, p.fleet.ugvs)
+        bound = fleet_lower_bound(p.scenario, *vehicles).bound
+    else:
+        bound = mission_lower_bound(p.scenario, p.uav, p.ugv).bound
     row.update(
         mission_time_min=round(m.mission_time / 60, 4),
         energy_mj=round(m.total_energy / 1e6, 5),

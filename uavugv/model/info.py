@@ -49,19 +49,23 @@ class Candidate:
 class LowerBound:
     """Lower bounds on any feasible mission's time, s
     (:mod:`uavugv.solvers.bounds`): the farthest point's round trip, the
-    UAV's work for the points only it can visit, the tour bound, and their
-    maximum ``bound``."""
+    UAV's work for the points only it can visit, the tour bound, their
+    maximum ``bound`` and, for one UAV and one UGV, the standing bound
+    (:mod:`uavugv.solvers.standing`; 0 for fleets and for plan files
+    written before it, which have none)."""
 
     farthest: float
     work: float
     tour: float
     bound: float
+    standing: float = 0.0
 
     def to_dict(self) -> dict:
         return {
             "farthest": self.farthest,
             "work": self.work,
             "tour": self.tour,
+            "standing": self.standing,
             "bound": self.bound,
         }
 
@@ -159,6 +163,7 @@ class PlanInfo:
                     float(bound.get("work", 0.0)),
                     float(bound["tour"]),
                     float(bound["bound"]),
+                    float(bound.get("standing", 0.0)),
                 )
             )
             gap = work.pop("gap", None)

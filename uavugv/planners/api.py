@@ -134,6 +134,9 @@ def plan(
         result = paper(ground, uav, ugv, options, budget, method)
     if progress and method != "best":
         progress(method, result.mission_time)
+    # The compute time is the planning's; the bound after it is a report
+    # on the plan (up to a second at large scale), not part of making it.
+    compute = time.perf_counter() - start
     bound = mission_lower_bound(scenario, uav, ugv)
     gap = (
         1 - bound.bound / result.mission_time
@@ -141,9 +144,7 @@ def plan(
         else 0.0
     )
     info = result.info.replace(
-        lower_bound=bound,
-        gap=gap,
-        compute_time=time.perf_counter() - start,
+        lower_bound=bound, gap=gap, compute_time=compute
     )
     return result.replace(info=info)
 
@@ -152,12 +153,13 @@ def _fleet(scenario, fleet, method, options) -> FleetPlan:
     """A fleet mission: teams, each planned by :func:`plan`."""
     start = time.perf_counter()
     result = plan_fleet(scenario, fleet, method, plan, options=options)
+    compute = time.perf_counter() - start
     bound = fleet_lower_bound(scenario, fleet.uavs, fleet.ugvs)
     mission = result.mission_time
     info = result.info.replace(
         lower_bound=bound,
         gap=1 - bound.bound / mission if mission > 0 else 0.0,
-        compute_time=time.perf_counter() - start,
+        compute_time=compute,
     )
     return result.replace(info=info)
 

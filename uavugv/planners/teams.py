@@ -7,7 +7,8 @@ UAVs as a team.
    the depot, of about equal counts (both vehicles of every team start and
    end there, so a sector keeps each team's tour short); of several
    rotations of the cuts, the one whose largest team lower bound
-   (:func:`~uavugv.solvers.bounds.mission_lower_bound`) is least is kept.
+   (:func:`~uavugv.solvers.bounds.fleet_lower_bound` of the team, without
+   the standing bound) is least is kept.
    UAV ``i`` joins team ``i mod m``.
 2. **Each team's mission.** A team of one UAV is planned as today
    (``plan_one``, the one-UAV methods). A team of several UAVs flies the
@@ -49,7 +50,7 @@ from ..model.legs import Leg, Mode
 from ..model.mission import Plan
 from ..model.records import FleetDetails, PaperDetails, TeamRecord
 from ..model.scenario import Scenario
-from ..solvers.bounds import mission_lower_bound
+from ..solvers.bounds import fleet_lower_bound, mission_lower_bound
 from .pairs import fly_in_turn, fly_together
 from .paper import shared_paper_plans
 from .processes import in_processes, process_count
@@ -102,7 +103,10 @@ def _team_bound(scenario, fleet, team: Team) -> float:
         return 0.0
     sub = _sub_scenario(scenario, team.points)
     uav = fleet.uavs[team.uavs[0]] if team.uavs else fleet.uavs[0]
-    return mission_lower_bound(sub, uav, fleet.ugvs[team.ugv]).bound
+    # Without the standing bound: its programs cost a second a team, and
+    # the division scores many candidate teams.
+    ugv = fleet.ugvs[team.ugv]
+    return fleet_lower_bound(sub, (uav,), (ugv,), standing=False).bound
 
 
 def _sub_scenario(scenario: Scenario, ids) -> Scenario:

@@ -27,21 +27,34 @@ counted from both ends, so half of each end's two shortest distances,
 summed over the off-road points, is at most the UAV's flown distance
 (:func:`off_road_flight`).
 
-**Tour.** Both vehicles' trajectories are closed walks from the depot, so
-their union is a connected Eulerian multigraph through the depot and every
-point: it contains a closed tour through all of them, of length at most
-L_a + L_g, hence L_a + L_g >= TSP* >= B, Held and Karp's bound
-(:func:`held_karp_bound`: minimum 1-trees, a spanning tree of all nodes
-but the depot plus the depot's two shortest edges, under node penalties
-raised by subgradient ascent; any penalties give a valid bound; Euclidean
-lengths, which road paths can only exceed). The UGV drives at most
-``v_g T``; the UAV flies ``tau_f`` with ``tau_f + tau_r <= T`` and
-``P tau_f <= F_u + rho tau_r``, hence
-``tau_f <= (T + F_u / rho) / (1 + P / rho)`` and
+**Tour.** The UAV's trajectory (its flights and its rides on the UGV) and
+the UGV's are closed walks from the depot, so their union is a connected
+Eulerian multigraph through the depot and every point: it contains a
+closed tour through all of them, of length at most L_f + L_r + L_g (flown,
+ridden, driven), hence L_f + L_r + L_g >= TSP* >= B, Held and Karp's
+bound (:func:`held_karp_bound`: minimum 1-trees, a spanning tree of all
+nodes but the depot plus the depot's two shortest edges, under node
+penalties raised by subgradient ascent; any penalties give a valid bound;
+Euclidean lengths, which road paths can only exceed). The UGV drives at
+most ``v_g T``; the UAV flies ``tau_f``, rides ``tau_d`` at the UGV's
+speed and recharges ``tau_r``, with ``tau_f + tau_d + tau_r <= T`` and
+``P tau_f <= F_u + rho tau_r``. A second of flight with its recharge
+covers ``v_a / (1 + P / rho)``, a second of riding ``v_g``; where flying
+covers more (6.1 against 4.6 m/s by default), the UAV's share is at most
+``v_a (T + F_u / rho) / (1 + P / rho)`` (all its time flying or
+recharging; within its first charge, ``T <= F_u / P``, it is ``v_a T``,
+no more than that), so
 
     B <= v_g T + v_a (T + F_u / rho) / (1 + P / rho),
 
-which solved for T gives the bound.
+which solved for T gives the bound. (A UAV that covers less flying than
+riding, possible in a fleet of unlike vehicles, is counted at the better
+of the two: its first charge flown, then riding,
+:func:`_least_covering_time`.)
+
+**Standing.** For one UAV and one UGV, the larger of these and the
+standing bound (:mod:`uavugv.solvers.standing`), which charges the UGV
+for the time it stands while the UAV recharges on it.
 """
 
 from __future__ import annotations
@@ -53,77 +66,18 @@ from ..model.ground import Ground
 from ..model.info import LowerBound
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
-
-
-def _one_tree(c: np.ndarray) -> tuple[float, np.ndarray]:
-    """Length and node degrees of the minimum 1-tree of cost matrix ``c``
-    (node 0 special: a spanning tree of the others plus node 0's two
-    cheapest edges). Costs may be negative."""
-    n = len(c)
-    deg = np.zeros(n, dtype=np.int64)
-    in_tree = np.zeros(n, dtype=bool)
-    in_tree[0] = True  # node 0 is left out of the tree
-    in_tree[1] = True
-    best = c[1].copy()
-    parent = np.ones(n, dtype=np.int64)
-    total = 0.0
-    for _ in range(n - 2):
-        masked = np.where(in_tree, np.inf, best)
-        k = int(np.argmin(masked))
-        total += float(masked[k])
-        deg[k] += 1
-        deg[parent[k]] += 1
-        in_tree[k] = True
-        closer = c[k] < best
-        best = np.where(closer, c[k], best)
-        parent = np.where(closer, k, parent)
-    two = np.argsort(c[0, 1:], kind="stable")[:2] + 1
-    total += float(c[0, two].sum())
-    deg[0] = 2
-    deg[two] += 1
-    return total, deg
+from .held_karp import held_karp_ascent
+from .standing import standing_bound
 
 
 def held_karp_bound(xy: np.ndarray, iterations: int = 150) -> float:
     """Held and Karp's bound on the shortest closed tour through ``xy``,
-    m: the 1-tree bound maximised over node penalties by subgradient
-    ascent.
-
-    For any penalties pi, the minimum 1-tree under costs c_ij + pi_i +
-    pi_j, less 2 sum(pi), is at most the shortest tour (a tour is a
-    1-tree, and every node of a tour has degree 2), so every iterate is a
-    valid bound and the best is returned; with pi = 0 it is the plain
-    1-tree bound with the depot (node 0) as the special node.
-    """
+    m (:func:`~uavugv.solvers.held_karp.held_karp_ascent` on the Euclidean
+    distances, the depot ``xy[0]`` the special node)."""
     n = len(xy)
     if n <= 2:
         return 0.0 if n < 2 else 2 * float(distance_matrix(xy)[0, 1])
-    d = distance_matrix(xy)
-    # An upper bound on the tour (nearest neighbour) steers the steps.
-    left, at, upper = set(range(1, n)), 0, 0.0
-    while left:
-        nxt = min(left, key=lambda k: d[at, k])
-        upper += d[at, nxt]
-        left.remove(nxt)
-        at = nxt
-    upper += d[at, 0]
-    pi = np.zeros(n)
-    best, scale, stale = 0.0, 2.0, 0
-    for _ in range(iterations):
-        length, deg = _one_tree(d + pi[:, None] + pi[None, :])
-        bound = length - 2 * float(pi.sum())
-        if bound > best + 1e-9:
-            best, stale = bound, 0
-        else:
-            stale += 1
-            if stale >= 10:
-                scale, stale = scale / 2, 0
-        g = (deg - 2).astype(float)
-        norm = float(g @ g)
-        if norm == 0:  # the 1-tree is a tour: the bound is exact
-            break
-        pi += scale * max(upper - bound, 1e-9) / norm * g
-    return best
+    return held_karp_ascent(distance_matrix(xy), iterations)
 
 
 def distance_to_road(points: np.ndarray, road) -> np.ndarray:
@@ -165,7 +119,8 @@ def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
     Returns
     -------
     LowerBound
-        ``farthest``, ``work``, ``tour`` and ``bound`` (their maximum).
+        ``farthest``, ``work``, ``tour``, ``standing`` and ``bound`` (their
+        maximum).
     """
     return fleet_lower_bound(scenario, (uav,), (ugv,))
 
@@ -177,7 +132,9 @@ def _rate(uav: UAV) -> float:
     return uav.capacity / uav.recharge.time
 
 
-def fleet_lower_bound(scenario: Scenario, uavs, ugvs) -> LowerBound:
+def fleet_lower_bound(
+    scenario: Scenario, uavs, ugvs, standing: bool = True
+) -> LowerBound:
     """The bounds of :func:`mission_lower_bound` for ``k`` UAVs and ``m``
     UGVs, each valid for every feasible fleet plan.
 
@@ -190,6 +147,10 @@ def fleet_lower_bound(scenario: Scenario, uavs, ugvs) -> LowerBound:
     through every point, so the sum of what each can cover in ``T`` (the
     UGVs ``v_g T``, each UAV ``v_u (T + F_u / rho_u) / (1 + P_u / rho_u)``)
     is at least Held and Karp's bound ``B``; solved for ``T``.
+    **Standing** (one UAV and one UGV only, and only if ``standing``: it
+    solves a few small programs, which the fleet planner's division of the
+    points, scoring many candidate teams, does without): the standing
+    bound; 0 otherwise.
     With one UAV and one UGV these are the module docstring's bounds.
     """
     if scenario.n_points == 0:
@@ -209,17 +170,58 @@ def fleet_lower_bound(scenario: Scenario, uavs, ugvs) -> LowerBound:
     length = held_karp_bound(
         xy, iterations=max(20, min(150, 15_000 // len(xy)))
     )
-    reach, covered = 0.0, sum(g.speed for g in ugvs)
-    for u in uavs:
-        share = 1 + u.power / _rate(u)
-        reach += u.speed * u.usable_energy / (_rate(u) * share)
-        covered += u.speed / share
-    tour = max((length - reach) / covered, 0.0)
+    tour = _least_covering_time(length, uavs, ugvs)
     k = len(uavs)
     flight = off_road_flight(scenario) / k / v_air
     per_metre = min(u.power / u.speed for u in uavs)
     most = max(u.usable_energy for u in uavs)
     rho = max(_rate(u) for u in uavs)
     work = flight + max(0.0, (per_metre * flight * v_air - most) / rho)
-    tour = float(tour)
-    return LowerBound(farthest, work, tour, max(farthest, work, tour))
+    stand = 0.0
+    if standing and k == 1 and len(ugvs) == 1:
+        stand = standing_bound(scenario, uavs[0], ugvs[0], _rate(uavs[0]))
+    return LowerBound(
+        farthest, work, tour, max(farthest, work, tour, stand), stand
+    )
+
+
+def _least_covering_time(length: float, uavs, ugvs) -> float:
+    """The least ``T`` in which the vehicles can cover a tour of ``length``
+    (module docstring, "Tour"), s."""
+    reach, covered = 0.0, sum(g.speed for g in ugvs)
+    ride = max(g.speed for g in ugvs)
+    unlike = False
+    for u in uavs:
+        share = 1 + u.power / _rate(u)
+        reach += u.speed * u.usable_energy / (_rate(u) * share)
+        covered += u.speed / share
+        unlike = unlike or u.speed / share < ride
+    closed = float(max((length - reach) / covered, 0.0))
+    if not unlike:
+        return closed
+
+    def cover(t: float) -> float:
+        # Each UAV's most: the best vertex of its time split (all riding;
+        # its first charge flown, then riding; flying and recharging).
+        total = t * sum(g.speed for g in ugvs)
+        for u in uavs:
+            first = min(t, u.endurance)
+            share = 1 + u.power / _rate(u)
+            most = max(ride * t, u.speed * first + ride * (t - first))
+            if t >= u.endurance:
+                most = max(
+                    most, u.speed * (t + u.usable_energy / _rate(u)) / share
+                )
+            total += most
+        return total
+
+    # The covered length grows with T: halve the interval (from 0 to the
+    # UGVs alone driving the tour) down to a millimetre's worth.
+    low, high = 0.0, length / sum(g.speed for g in ugvs)
+    while high - low > 1e-4:
+        mid = (low + high) / 2
+        if cover(mid) >= length:
+            high = mid
+        else:
+            low = mid
+    return low

@@ -1,0 +1,183 @@
+"""The standing bound: a lower bound on the mission time of one UAV and one
+UGV that charges the UGV for the time it stands still while the UAV
+recharges on it.
+
+The tour bound of :mod:`uavugv.solvers.bounds` lets the UGV drive the whole
+mission while the UAV flies, as if every recharge were free for the UGV.
+It is not: the UAV recharges only on a UGV that stands still, or at the
+depot. The depot is the catch (a UAV that recharges there costs the UGV
+nothing), and this bound handles it by looking only at what lies outside a
+disk around the depot, where depot energy cannot reach cheaply.
+
+Notation: ``v_a``, ``P``, ``F`` the UAV's speed, power and usable energy,
+``rho`` its fastest recharge (W), ``R = v_a F / P`` its range, ``v_g`` the
+UGV's speed; ``D`` the closed disk of radius ``s <= R / 2`` around the
+depot.
+
+**The far tour.** Contract ``D`` to one node ``o``: the distance between
+two places outside ``D`` becomes ``min(|pq|, (|p| - s) + (|q| - s))``
+(``|p|`` the distance to the depot), the length of a path becomes the
+length of its part outside ``D``. Let ``H`` be Held and Karp's bound on
+the shortest closed tour through ``o`` and the points outside ``D`` in
+this metric (:func:`contracted_tour_bound`). Take the UGV's closed walk
+and the UAV's flights, both contracted. Every point outside ``D`` lies on
+one of them (a point the UAV visits riding, the UGV visits). The UGV's
+walk is closed; a flight runs from a take-off to a landing, each at the
+depot (``o``) or on the UGV, so the odd-degree nodes are the flights'
+ends, and the UAV's stays between consecutive flights (on the UGV: in
+place, or riding; at the depot: in place) join them in pairs. Adding the
+rides gives a connected graph with even degrees, hence a closed tour
+through every far point no longer than its length::
+
+    H <= g_out + f_out + r_out
+
+with ``g_out`` the UGV's drive outside ``D``, ``f_out`` and ``r_out`` the
+UAV's flight and ride outside ``D``.
+
+**Time.** The UGV drives ``g = g_in + g_out`` and stands ``st``:
+``g / v_g + st <= T``. The UAV recharges on the UGV for ``t_g``, only
+while it stands (``t_g <= st``), at the depot for ``t_d``; it flies
+``f_in + f_out`` at ``v_a`` and rides ``r_in + r_out`` at ``v_g``:
+``(f_in + f_out) / v_a + (r_in + r_out) / v_g + t_g + t_d <= T``. Rides
+are UGV drive: ``g_out >= r_out``, ``g_in >= r_in``.
+
+**Crossings.** A UGV that leaves ``D`` drives at least ``s`` out to its
+rim and ``s`` back: ``g_in >= 2 s``. Split the UAV's trajectory at its
+recharges at the depot into excursions, each from the depot to the depot;
+let ``n`` count those that leave ``D``. Each of these travels at least
+``2 s`` inside ``D``: ``f_in + r_in >= 2 s n`` (the inside travel of the
+other excursions is not counted, so only ``f_in, r_in`` of these).
+
+**Energy.** An excursion starts with at most ``F`` and takes no more than
+that and its recharges on the UGV: ``P (f_in + f_out) / v_a <= n F + rho
+t_g``. Over the whole mission the UAV draws no more than its first charge
+and every recharge: ``P (f_in + f_out) / v_a <= F + rho (t_d + t_g)``.
+
+Every feasible plan gives values that satisfy all of this, so its mission
+time is at least the least ``T`` of the linear program "minimise ``T``
+subject to the above and ``g_out + f_out + r_out >= H``", solved for each
+of the four cases (each vehicle leaves ``D`` or not: a vehicle that stays
+has nothing outside and no crossing; one that leaves has ``n >= 1``) and
+the least of the four taken. The crossings are what depot energy costs:
+with ``2 s`` a good part of ``R``, an excursion powered from the depot
+spends much of its charge getting out of ``D`` and back, so the far tour
+must be flown with recharges on a standing UGV, or ridden. The bound is
+the best over a few radii ``s`` (:data:`RADII`, fractions of the coverage
+radius ``R / 2``), each valid.
+
+OR-Tools' GLOP solves the programs (each is tiny); the answer is lowered
+by a millionth for the solver's tolerances, and a program it does not
+solve to optimality gives no bound (0).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from ortools.linear_solver import pywraplp
+
+from ..model.geometry import distance_matrix
+from ..model.scenario import Scenario
+from ..model.vehicles import UAV, UGV
+from .held_karp import held_karp_ascent
+
+#: The disk radii tried, as fractions of the UAV's coverage radius (half
+#: its range). Around a quarter, a depot-powered excursion loses as much to
+#: its crossings as a ride would cost; the others cover scenarios whose
+#: points crowd the depot or lie far from it.
+RADII = (0.2, 0.25, 0.3, 0.35)
+
+#: The share by which a program's answer is lowered (solver tolerances).
+TOLERANCE = 1e-6
+
+
+def contracted_tour_bound(scenario: Scenario, radius: float) -> float:
+    """Held and Karp's bound on the shortest tour through the points farther
+    than ``radius`` from the depot, with the disk of that radius around the
+    depot contracted to one node (module docstring, "The far tour"), m."""
+    rel = scenario.points - np.asarray(scenario.depot, dtype=float)
+    reach = np.hypot(rel[:, 0], rel[:, 1])
+    outside = reach > radius
+    far, gap = scenario.points[outside], reach[outside] - radius
+    if len(far) == 0:
+        return 0.0
+    d = np.zeros((len(far) + 1, len(far) + 1))
+    d[1:, 1:] = np.minimum(distance_matrix(far), gap[:, None] + gap[None, :])
+    d[0, 1:] = d[1:, 0] = gap
+    if len(far) == 1:
+        return 2 * float(gap[0])
+    return held_karp_ascent(d, max(20, min(150, 15_000 // len(d))))
+
+
+def standing_time(
+    far_tour: float,
+    radius: float,
+    uav: UAV,
+    ugv: UGV,
+    rate: float,
+    time_limit: float = 5.0,
+) -> float:
+    """The least mission time of the linear program of the module docstring
+    for a far tour bound ``far_tour`` (m) around a disk of ``radius`` (m),
+    s; ``rate`` is the UAV's fastest recharge, W."""
+    if far_tour <= 0:
+        return 0.0
+    answers = []
+    for uav_leaves in (True, False):
+        for ugv_leaves in (True, False):
+            if uav_leaves or ugv_leaves:
+                answers.append(
+                    _least_time(
+                        far_tour, radius, uav, ugv, rate,
+                        uav_leaves, ugv_leaves, time_limit,
+                    )
+                )
+    return max(0.0, min(answers)) * (1 - TOLERANCE)
+
+
+def _least_time(
+    far_tour, radius, uav, ugv, rate, uav_leaves, ugv_leaves, time_limit
+) -> float:
+    solver = pywraplp.Solver.CreateSolver("GLOP")
+    solver.SetTimeLimit(int(time_limit * 1000))
+    inf = solver.infinity()
+
+    def var(name, upper=inf, lower=0.0):
+        return solver.NumVar(lower, upper, name)
+
+    T, st, tg, td = var("T"), var("st"), var("tg"), var("td")
+    g_in, g_out = var("g_in"), var("g_out", inf if ugv_leaves else 0.0)
+    outside = inf if uav_leaves else 0.0
+    f_in, f_out = var("f_in", outside), var("f_out", outside)
+    r_in = var("r_in", outside)
+    r_out = var("r_out", outside if ugv_leaves else 0.0)
+    n = var("n", outside, 1.0 if uav_leaves else 0.0)
+    va, vg, power, energy = uav.speed, ugv.speed, uav.power, uav.usable_energy
+    flight = (f_in + f_out) * (1 / va)
+    solver.Add((g_in + g_out) * (1 / vg) + st <= T)
+    solver.Add(tg <= st)
+    solver.Add(flight + (r_in + r_out) * (1 / vg) + tg + td <= T)
+    solver.Add(g_out >= r_out)
+    solver.Add(g_in >= r_in)
+    if ugv_leaves:
+        solver.Add(g_in >= 2 * radius)
+    solver.Add(f_in + r_in >= 2 * radius * n)
+    solver.Add(flight * power <= n * energy + rate * tg)
+    solver.Add(flight * power <= energy + rate * (td + tg))
+    solver.Add(g_out + f_out + r_out >= far_tour)
+    solver.Minimize(T)
+    if solver.Solve() != pywraplp.Solver.OPTIMAL:
+        return 0.0
+    return T.solution_value()
+
+
+def standing_bound(scenario: Scenario, uav: UAV, ugv: UGV, rate: float) -> float:
+    """The standing bound (module docstring), s: the best over
+    :data:`RADII`; 0 for a scenario without points."""
+    if scenario.n_points == 0:
+        return 0.0
+    best = 0.0
+    for fraction in RADII:
+        radius = fraction * uav.coverage_radius
+        far = contracted_tour_bound(scenario, radius)
+        best = max(best, standing_time(far, radius, uav, ugv, rate))
+    return best
