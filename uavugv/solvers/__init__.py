@@ -6,7 +6,9 @@
   routing).
 - :mod:`~uavugv.solvers.allocation`: which points each subproblem gets.
 - :mod:`~uavugv.solvers.sorties`: one subproblem's E-VRPTW.
-- :mod:`~uavugv.solvers.bounds`: a lower bound on any mission.
+- :mod:`~uavugv.solvers.bounds`: a lower bound on any mission;
+  :mod:`~uavugv.solvers.standing` its standing part (a linear programme),
+  :mod:`~uavugv.solvers.held_karp` the tour bound both use.
 - :mod:`~uavugv.solvers.routing`: search parameters shared by the
   routing models.
 
