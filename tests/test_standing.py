@@ -9,7 +9,7 @@ import pytest
 
 from uavugv import UAV, UGV, Scenario, free_scenario
 from uavugv.experiments.suites import make_scenario
-from uavugv.model.geometry import distance_matrix
+from uavugv.model.geometry import SAME_PLACE, distance_matrix
 from uavugv.model.ground import Ground
 from uavugv.planners.exhaustive import exhaustive
 from uavugv.solvers.bounds import _least_covering_time, mission_lower_bound
@@ -59,10 +59,13 @@ def test_far_tour_of_one_far_point_is_its_round_trip_to_the_disk():
 
 def test_program_with_energy_to_spare_shares_the_far_tour():
     """A UAV that never runs short: both vehicles cross the disk once out and
-    once back and share the far tour, ``T = (H + 4 s) / (v_a + v_g)``."""
+    once back and share the far tour, ``T = (H + 4 s) / (v_a + v_g)``, with
+    ``s`` short of the radius by the metre within which a place is the
+    depot."""
     uav, ugv = UAV(capacity=1e12), UGV()
     far, radius = 50_000.0, 1000.0
-    expected = (far + 4 * radius) / (uav.speed + ugv.speed)
+    s = radius - SAME_PLACE
+    expected = (far + 4 * s) / (uav.speed + ugv.speed)
     got = standing_time(far, radius, uav, ugv, rate=311.0)
     assert got == pytest.approx(expected, rel=1e-5)
     assert got <= expected

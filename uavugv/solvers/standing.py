@@ -42,7 +42,8 @@ while it stands (``t_g <= st``), at the depot for ``t_d``; it flies
 are UGV drive: ``g_out >= r_out``, ``g_in >= r_in``.
 
 **Crossings.** A UGV that leaves ``D`` drives at least ``s`` out to its
-rim and ``s`` back: ``g_in >= 2 s``. Split the UAV's trajectory at its
+rim and ``s`` back: ``g_in >= 2 s`` (here and below ``s`` is counted a
+metre short, the tolerance within which a place is the depot). Split the UAV's trajectory at its
 recharges at the depot into excursions, each from the depot to the depot;
 let ``n`` count those that leave ``D``. Each of these travels at least
 ``2 s`` inside ``D``: ``f_in + r_in >= 2 s n`` (the inside travel of the
@@ -75,7 +76,7 @@ from __future__ import annotations
 import numpy as np
 from ortools.linear_solver import pywraplp
 
-from ..model.geometry import distance_matrix
+from ..model.geometry import SAME_PLACE, distance_matrix
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
 from .held_karp import held_karp_ascent
@@ -158,9 +159,12 @@ def _least_time(
     solver.Add(flight + (r_in + r_out) * (1 / vg) + tg + td <= T)
     solver.Add(g_out >= r_out)
     solver.Add(g_in >= r_in)
+    # "At the depot" is within SAME_PLACE of it: each crossing of the disk
+    # is counted from that far out.
+    crossing = 2 * max(0.0, radius - SAME_PLACE)
     if ugv_leaves:
-        solver.Add(g_in >= 2 * radius)
-    solver.Add(f_in + r_in >= 2 * radius * n)
+        solver.Add(g_in >= crossing)
+    solver.Add(f_in + r_in >= crossing * n)
     solver.Add(flight * power <= n * energy + rate * tg)
     solver.Add(flight * power <= energy + rate * (td + tg))
     solver.Add(g_out + f_out + r_out >= far_tour)
