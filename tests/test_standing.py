@@ -32,7 +32,8 @@ def _contracted_exact(scenario, radius):
     d[1:, 1:] = np.minimum(distance_matrix(far), gap[:, None] + gap[None, :])
     d[0, 1:] = d[1:, 0] = gap
     return min(
-        tour_length(d, (0, *q)) for q in itertools.permutations(range(1, n + 1))
+        tour_length(d, (0, *q))
+        for q in itertools.permutations(range(1, n + 1))
     )
 
 

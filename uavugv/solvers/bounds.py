@@ -48,9 +48,9 @@ no more than that), so
     B <= v_g T + v_a (T + F_u / rho) / (1 + P / rho),
 
 which solved for T gives the bound. (A UAV that covers less flying than
-riding, possible in a fleet of unlike vehicles, is counted at the better
-of the two: its first charge flown, then riding,
-:func:`_least_covering_time`.)
+riding, possible in a fleet of unlike vehicles, is counted at the best of
+its ways to spend the mission: riding it all, its first charge flown and
+then riding, or flying and recharging.)
 
 **Standing.** For one UAV and one UGV, the larger of these and the
 standing bound (:mod:`uavugv.solvers.standing`), which charges the UGV

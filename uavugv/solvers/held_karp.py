@@ -72,5 +72,3 @@ def held_karp_ascent(d: np.ndarray, iterations: int) -> float:
             break
         pi += scale * max(upper - bound, 1e-9) / norm * g
     return best
-
-

@@ -43,11 +43,11 @@ are UGV drive: ``g_out >= r_out``, ``g_in >= r_in``.
 
 **Crossings.** A UGV that leaves ``D`` drives at least ``s`` out to its
 rim and ``s`` back: ``g_in >= 2 s`` (here and below ``s`` is counted a
-metre short, the tolerance within which a place is the depot). Split the UAV's trajectory at its
-recharges at the depot into excursions, each from the depot to the depot;
-let ``n`` count those that leave ``D``. Each of these travels at least
-``2 s`` inside ``D``: ``f_in + r_in >= 2 s n`` (the inside travel of the
-other excursions is not counted, so only ``f_in, r_in`` of these).
+metre short, the tolerance within which a place is the depot). Split the
+UAV's trajectory at its recharges at the depot into excursions, each from
+the depot to the depot; let ``n`` count those that leave ``D``. Each of
+these travels at least ``2 s`` inside ``D``: ``f_in + r_in >= 2 s n``
+(``f_in, r_in`` count the inside travel of these excursions only).
 
 **Energy.** An excursion starts with at most ``F`` and takes no more than
 that and its recharges on the UGV: ``P (f_in + f_out) / v_a <= n F + rho
@@ -128,8 +128,14 @@ def standing_time(
             if uav_leaves or ugv_leaves:
                 answers.append(
                     _least_time(
-                        far_tour, radius, uav, ugv, rate,
-                        uav_leaves, ugv_leaves, time_limit,
+                        far_tour,
+                        radius,
+                        uav,
+                        ugv,
+                        rate,
+                        uav_leaves,
+                        ugv_leaves,
+                        time_limit,
                     )
                 )
     return max(0.0, min(answers)) * (1 - TOLERANCE)
@@ -174,7 +180,9 @@ def _least_time(
     return T.solution_value()
 
 
-def standing_bound(scenario: Scenario, uav: UAV, ugv: UGV, rate: float) -> float:
+def standing_bound(
+    scenario: Scenario, uav: UAV, ugv: UGV, rate: float
+) -> float:
     """The standing bound (module docstring), s: the best over
     :data:`RADII`; 0 for a scenario without points."""
     if scenario.n_points == 0:
