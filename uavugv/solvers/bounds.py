@@ -36,8 +36,8 @@ bound (:func:`held_karp_bound`: minimum 1-trees, a spanning tree of all
 nodes but the depot plus the depot's two shortest edges, under node
 penalties raised by subgradient ascent; any penalties give a valid bound;
 Euclidean lengths, which road paths can only exceed). The UGV drives at
-most ``v_g T``; the UAV flies ``tau_f``, rides ``tau_d`` at the UGV's
-speed and recharges ``tau_r``, with ``tau_f + tau_d + tau_r <= T`` and
+most ``v_g T``; the UAV flies ``tau_f``, rides ``tau_c`` at the UGV's
+speed and recharges ``tau_r``, with ``tau_f + tau_c + tau_r <= T`` and
 ``P tau_f <= F_u + rho tau_r``. A second of flight with its recharge
 covers ``v_a / (1 + P / rho)``, a second of riding ``v_g``; where flying
 covers more (6.1 against 4.6 m/s by default), the UAV's share is at most
