@@ -220,3 +220,19 @@ def test_the_work_budget_counts_the_legs_weighed():
     search = _Search(ctx, math.inf)
     search.descend(sol, found, sol.order)
     assert search.evals == 1 and ctx.work > before
+
+
+def test_a_warm_tour_that_repeats_a_point_is_taken_once():
+    """Leapfrog's giant tour may pass a point twice (a round trip on the
+    road); as the search's warm start it counts each point once. The case
+    is the far team of road medium-08 with 4 UAVs on 2 UGVs, whose
+    leapfrog tour passes five points twice: with the repeats kept, a ruin
+    drew a centre past the last point and the plan failed."""
+    full = make_scenario("road", "medium", 8)
+    ids = [28, 29, 30, 31, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55]
+    ids += [56, 57, 59, 62, 65, 72, 81]
+    s = Scenario(full.depot, full.points[ids], road=full.road)
+    twice = (3, 3, 19, 2, 1, 0, 6, 7, 8, 18, 8, 20, 8, 9, 11, 12, 22, 12)
+    twice += (15, 16, 17, 21, 17, 14, 13, 10, 5, 4)
+    p = rendezvous(s, UAV(), UGV(), time_limit=120, warm=(twice,))
+    assert_valid(p)

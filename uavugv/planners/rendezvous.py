@@ -354,7 +354,11 @@ def rendezvous(
     options = options or RendezvousOptions()
     ctx = Context(scenario, uav, ugv, options)
     best = None
-    warm_starts = (Solution(tuple(o), frozenset()) for o in warm)
+    # Leapfrog's giant tour may repeat a point (a round trip on the road);
+    # the search's orders hold each point once, as in ``starts``.
+    warm_starts = (
+        Solution(tuple(dict.fromkeys(o)), frozenset()) for o in warm
+    )
     fraction = (leapfrog or LeapfrogOptions()).reach_fraction
     found_starts = starts(ctx, tour, time_limit, fraction)
     for sol in (*warm_starts, *found_starts):
