@@ -57,9 +57,9 @@ and every recharge: ``P (f_in + f_out) / v_a <= F + rho (t_d + t_g)``.
 Every feasible plan gives values that satisfy all of this, so its mission
 time is at least the least ``T`` of the linear program "minimise ``T``
 subject to the above and ``g_out + f_out + r_out >= H``", solved for each
-of the four cases (each vehicle leaves ``D`` or not: a vehicle that stays
-has nothing outside and no crossing; one that leaves has ``n >= 1``) and
-the least of the four taken. The crossings are what depot energy costs:
+case of which vehicles leave ``D`` (a vehicle that stays has nothing
+outside and no crossing; a UAV that leaves has ``n >= 1``; with ``H > 0``
+one of them leaves) and the least of the three taken. The crossings are what depot energy costs:
 with ``2 s`` a good part of ``R``, an excursion powered from the depot
 spends much of its charge getting out of ``D`` and back, so the far tour
 must be flown with recharges on a standing UGV, or ridden. The bound is
