@@ -59,10 +59,11 @@ time is at least the least ``T`` of the linear program "minimise ``T``
 subject to the above and ``g_out + f_out + r_out >= H``", solved for each
 case of which vehicles leave ``D`` (a vehicle that stays has nothing
 outside and no crossing; a UAV that leaves has ``n >= 1``; with ``H > 0``
-one of them leaves) and the least of the three taken. The crossings are what depot energy costs:
-with ``2 s`` a good part of ``R``, an excursion powered from the depot
-spends much of its charge getting out of ``D`` and back, so the far tour
-must be flown with recharges on a standing UGV, or ridden. The bound is
+one of them leaves) and the least of the three taken. The crossings are
+what depot energy costs: with ``2 s`` a good part of ``R``, an excursion
+powered from the depot spends much of its charge getting out of ``D`` and
+back, so the far tour must be flown with recharges on a standing UGV, or
+ridden. The bound is
 the best over a few radii ``s`` (:data:`RADII`, fractions of the coverage
 radius ``R / 2``), each valid.
 
