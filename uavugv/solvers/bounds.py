@@ -66,7 +66,7 @@ from ..model.ground import Ground
 from ..model.info import LowerBound
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
-from .held_karp import held_karp_ascent
+from .held_karp import ascent_steps, held_karp_ascent
 from .standing import standing_bound
 
 
@@ -165,11 +165,7 @@ def fleet_lower_bound(
     by_road[ok] = 2 * ground.distances[0, ground.point_sites[ok]] / v_ground
     farthest = float(np.max(np.minimum(by_air, by_road)))
     xy = np.vstack([scenario.depot, scenario.points])
-    # Held-Karp's ascent, with fewer steps on big instances (each step is a
-    # spanning tree, quadratic in the nodes).
-    length = held_karp_bound(
-        xy, iterations=max(20, min(150, 15_000 // len(xy)))
-    )
+    length = held_karp_bound(xy, iterations=ascent_steps(len(xy)))
     tour = _least_covering_time(length, uavs, ugvs)
     k = len(uavs)
     flight = off_road_flight(scenario) / k / v_air
@@ -188,7 +184,8 @@ def fleet_lower_bound(
 def _least_covering_time(length: float, uavs, ugvs) -> float:
     """The least ``T`` in which the vehicles can cover a tour of ``length``
     (module docstring, "Tour"), s."""
-    reach, covered = 0.0, sum(g.speed for g in ugvs)
+    driving = sum(g.speed for g in ugvs)
+    reach, covered = 0.0, driving
     ride = max(g.speed for g in ugvs)
     unlike = False
     for u in uavs:
@@ -203,7 +200,7 @@ def _least_covering_time(length: float, uavs, ugvs) -> float:
     def cover(t: float) -> float:
         # Each UAV's most: the best vertex of its time split (all riding;
         # its first charge flown, then riding; flying and recharging).
-        total = t * sum(g.speed for g in ugvs)
+        total = t * driving
         for u in uavs:
             first = min(t, u.endurance)
             share = 1 + u.power / _rate(u)
@@ -217,7 +214,7 @@ def _least_covering_time(length: float, uavs, ugvs) -> float:
 
     # The covered length grows with T: halve the interval (from 0 to the
     # UGVs alone driving the tour) down to a millimetre's worth.
-    low, high = 0.0, length / sum(g.speed for g in ugvs)
+    low, high = 0.0, length / driving
     while high - low > 1e-4:
         mid = (low + high) / 2
         if cover(mid) >= length:

@@ -35,6 +35,12 @@ def _one_tree(c: np.ndarray) -> tuple[float, np.ndarray]:
     return total, deg
 
 
+def ascent_steps(nodes: int) -> int:
+    """How many ascent steps a bound on ``nodes`` nodes gets: fewer on big
+    instances (each step is a spanning tree, quadratic in the nodes)."""
+    return max(20, min(150, 15_000 // nodes))
+
+
 def held_karp_ascent(d: np.ndarray, iterations: int) -> float:
     """Held and Karp's bound on the shortest closed tour through every node
     of the symmetric cost matrix ``d`` (at least 3 nodes): the 1-tree bound

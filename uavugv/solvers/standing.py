@@ -80,7 +80,7 @@ from ortools.linear_solver import pywraplp
 from ..model.geometry import SAME_PLACE, distance_matrix
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
-from .held_karp import held_karp_ascent
+from .held_karp import ascent_steps, held_karp_ascent
 
 #: The disk radii tried, as fractions of the UAV's coverage radius (half
 #: its range). Around a quarter, a depot-powered excursion loses as much to
@@ -100,14 +100,12 @@ def contracted_tour_bound(scenario: Scenario, radius: float) -> float:
     reach = np.hypot(rel[:, 0], rel[:, 1])
     outside = reach > radius
     far, gap = scenario.points[outside], reach[outside] - radius
-    if len(far) == 0:
-        return 0.0
+    if len(far) <= 1:
+        return 2 * float(gap.sum())
     d = np.zeros((len(far) + 1, len(far) + 1))
     d[1:, 1:] = np.minimum(distance_matrix(far), gap[:, None] + gap[None, :])
     d[0, 1:] = d[1:, 0] = gap
-    if len(far) == 1:
-        return 2 * float(gap[0])
-    return held_karp_ascent(d, max(20, min(150, 15_000 // len(d))))
+    return held_karp_ascent(d, ascent_steps(len(d)))
 
 
 def standing_time(
@@ -123,22 +121,13 @@ def standing_time(
     s; ``rate`` is the UAV's fastest recharge, W."""
     if far_tour <= 0:
         return 0.0
-    answers = []
-    for uav_leaves in (True, False):
-        for ugv_leaves in (True, False):
-            if uav_leaves or ugv_leaves:
-                answers.append(
-                    _least_time(
-                        far_tour,
-                        radius,
-                        uav,
-                        ugv,
-                        rate,
-                        uav_leaves,
-                        ugv_leaves,
-                        time_limit,
-                    )
-                )
+    # Which vehicles leave the disk (UAV, UGV): with a far tour to cover,
+    # one of them does.
+    cases = ((True, True), (True, False), (False, True))
+    answers = [
+        _least_time(far_tour, radius, uav, ugv, rate, *leave, time_limit)
+        for leave in cases
+    ]
     return max(0.0, min(answers)) * (1 - TOLERANCE)
 
 
