@@ -37,7 +37,9 @@ def fleet_label(uavs: int, ugvs: int, chargers: int) -> str:
     return f"{uavs}x{ugvs}c{chargers}"
 
 
-def _row(task: dict, p=None, reason: str = "") -> dict:
+def _row(task: dict, p=None, reason: str = "", bound=None) -> dict:
+    """The results row of a task: its plan's (``bound``, s, defaults to the
+    one the plan records), or its refusal's ``reason``."""
     row = {
         k: task[k]
         for k in ("suite", "scale", "scenario", "method", "recharge")
@@ -64,13 +66,8 @@ def _row(task: dict, p=None, reason: str = "") -> dict:
         )
         return row
     m = p.metrics
-    # The bound of this release, not the one a plan file may record from
-    # an older one (a resumed run reads plans written before).
-    if hasattr(p, "fleet"):
-        vehicles = (p.fleet.uavs, p.fleet.ugvs)
-        bound = fleet_lower_bound(p.scenario, *vehicles).bound
-    else:
-        bound = mission_lower_bound(p.scenario, p.uav, p.ugv).bound
+    if bound is None:
+        bound = p.info.lower_bound.bound  # plan() records it
     row.update(
         mission_time_min=round(m.mission_time / 60, 4),
         energy_mj=round(m.total_energy / 1e6, 5),
@@ -162,10 +159,20 @@ def _failed_row(task: dict, exc: BaseException) -> dict:
     return _row(task, reason=reason[:300])
 
 
+def _current_bound(p) -> float:
+    """The bound of this release on a plan read from a file, s: the one the
+    file records may come from an older release (a resumed run reads plans
+    written before)."""
+    if hasattr(p, "fleet"):
+        return fleet_lower_bound(p.scenario, p.fleet.uavs, p.fleet.ugvs).bound
+    return mission_lower_bound(p.scenario, p.uav, p.ugv).bound
+
+
 def _done_row(task: dict) -> dict | None:
     """The row of a task whose result is already on disk."""
     if Path(task["plan_path"]).exists():
-        return _row(task, load_plan(task["plan_path"]))
+        p = load_plan(task["plan_path"])
+        return _row(task, p, bound=_current_bound(p))
     if Path(task["refused_path"]).exists():
         refused = read_json(task["refused_path"])
         return _row(
