@@ -297,6 +297,12 @@ class _Search:
         return sol, base, removed
 
 
+def _each_once(order) -> tuple[int, ...]:
+    """``order`` with each point at its first place only: the search's
+    orders hold every point once."""
+    return tuple(dict.fromkeys(order))
+
+
 def starts(
     ctx: Context,
     tour: TourOptions,
@@ -324,8 +330,7 @@ def starts(
     for order, driven in tours:
         for way in (order, order[::-1]):
             # A point the road-first tour repeats (a round trip) once.
-            seen = list(dict.fromkeys(way))
-            yield Solution(tuple(seen), driven)
+            yield Solution(_each_once(way), driven)
 
 
 def rendezvous(
@@ -354,11 +359,8 @@ def rendezvous(
     options = options or RendezvousOptions()
     ctx = Context(scenario, uav, ugv, options)
     best = None
-    # Leapfrog's giant tour may repeat a point (a round trip on the road);
-    # the search's orders hold each point once, as in ``starts``.
-    warm_starts = (
-        Solution(tuple(dict.fromkeys(o)), frozenset()) for o in warm
-    )
+    # Leapfrog's giant tour may repeat a point (a round trip on the road).
+    warm_starts = (Solution(_each_once(o), frozenset()) for o in warm)
     fraction = (leapfrog or LeapfrogOptions()).reach_fraction
     found_starts = starts(ctx, tour, time_limit, fraction)
     for sol in (*warm_starts, *found_starts):
