@@ -29,6 +29,7 @@ from uavugv.planners.rendezvous import (
     _Search,
     build,
     improve,
+    polish,
     rendezvous,
     starts,
 )
@@ -236,3 +237,51 @@ def test_a_warm_tour_that_repeats_a_point_is_taken_once():
     twice += (15, 16, 17, 21, 17, 14, 13, 10, 5, 4)
     p = rendezvous(s, UAV(), UGV(), time_limit=120, warm=(twice,))
     assert_valid(p)
+
+
+@pytest.mark.parametrize(
+    ("suite", "scale", "index"),
+    [("free", "small", 1), ("free", "medium", 2), ("grid", "small", 3)],
+)
+def test_the_polish_only_shortens_and_costs_its_plan(suite, scale, index):
+    """The polish of the meeting places never lengthens the mission; what
+    it returns is what a fresh split of its entries costs, and the plan
+    built from it verifies with exactly that mission time. It moves only
+    meeting places (points stay put), on a road to road nodes; the same
+    input gives the same entries."""
+    s = make_scenario(suite, scale, index)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions(max_evals=400))
+    sol = next(starts(ctx, TourOptions(), 5))
+    sol, found = improve(ctx, sol, evaluate(ctx, sol), deadline=math.inf)
+    done = polish(ctx, found, max_evals=2000, deadline=math.inf)
+    again = polish(ctx, found, max_evals=2000, deadline=math.inf)
+    assert done[0] <= found[0] + 1e-9
+    assert np.array_equal(done[1].xy_array, again[1].xy_array)
+    cost, e = done[0], done[1]
+    assert split(ctx, e)[0] == pytest.approx(cost, abs=1e-6)
+    before = found[1]
+    fixed = e.kind_array != MEET
+    assert np.array_equal(e.kind_array, before.kind_array)
+    assert np.array_equal(e.xy_array[fixed], before.xy_array[fixed])
+    if not ctx.free:
+        stand = e.site_array >= 0
+        where = ctx.ground.sites[e.site_array[stand]]
+        assert np.allclose(e.xy_array[stand], where)
+    plan = build(ctx, sol, e, done[2])
+    assert_valid(plan)
+    assert plan.mission_time == pytest.approx(cost)
+
+
+def test_the_polish_moves_meetings_where_that_is_shorter():
+    """On free medium-01 the search's own meeting places are not the best
+    ones: the polish finds a shorter mission (the benchmark's free large
+    scenarios gain about 2 %), and with a budget of no evaluation it
+    changes nothing."""
+    s = make_scenario("free", "medium", 1)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions(max_evals=400))
+    sol = next(starts(ctx, TourOptions(), 5))
+    sol, found = improve(ctx, sol, evaluate(ctx, sol), deadline=math.inf)
+    assert polish(ctx, found, max_evals=0, deadline=math.inf) == found
+    assert polish(ctx, found, max_evals=2000, deadline=math.inf)[0] < (
+        found[0] - 1.0
+    )

@@ -206,6 +206,10 @@ class RendezvousOptions:
     free_meets
         In free terrain, also meet between points (on the UAV's way, near
         a smoothed tour), not only at points. Default on.
+    polish_evals
+        Splits the final polish of the meeting places may spend (free
+        terrain; :func:`~uavugv.planners.rendezvous.polish`); 0: none.
+        Default 4 000.
     """
 
     split_spacing: float = 500.0
@@ -216,6 +220,7 @@ class RendezvousOptions:
     max_work: int = 15_000_000
     neighbours: int = 8
     free_meets: bool = True
+    polish_evals: int = 4_000
 
     def __post_init__(self) -> None:
         _positive("rendezvous", "split_spacing", self.split_spacing)
@@ -227,6 +232,12 @@ class RendezvousOptions:
             "neighbours",
         ):
             _whole("rendezvous", name, getattr(self, name))
+        p = self.polish_evals
+        if not (isinstance(p, int) and not isinstance(p, bool) and p >= 0):
+            raise InputError(
+                "rendezvous polish evals must be a whole number >= 0 (0: "
+                f"no polish), got {p!r}"
+            )
         if not isinstance(self.free_meets, bool):
             raise InputError(
                 f"rendezvous free_meets must be true or false, got "

@@ -32,7 +32,9 @@ and descend again) keep the shorter mission, for a fixed number of
 evaluations (a count and a seeded random draw, so plans are
 deterministic; the time budget only caps it). It starts from the best of
 leapfrog's tour (when given), the shortest flown tour and, on roads, the
-UGV's road tour with the UAV's points inserted.
+UGV's road tour with the UAV's points inserted. Last, :func:`polish`
+moves the meeting places the legs use (a pattern search on the split:
+the rule that placed them weighs only the UAV's detour).
 """
 
 from __future__ import annotations
@@ -52,12 +54,14 @@ from ..model.vehicles import UAV, UGV
 from ..solvers.tour import solve_tour
 from .leapfrog import road_first_tour
 from .meetings import (
+    MEET,
     UAV_POINT,
     UGV_POINT,
     Context,
     Entries,
     Solution,
     evaluate,
+    split,
 )
 from .options import LeapfrogOptions, RendezvousOptions, TourOptions
 from .timeline import MissionBuilder
@@ -297,6 +301,79 @@ class _Search:
         return sol, base, removed
 
 
+#: Steps of the polish of the meeting places in free terrain, m, largest
+#: first, and the directions tried at each (evenly spaced); on a road, the
+#: nearest road nodes tried instead.
+POLISH_STEPS = (2000.0, 1000.0, 500.0, 250.0, 100.0)
+POLISH_DIRECTIONS = 8
+POLISH_NODES = 12
+
+
+def polish(ctx: Context, found, *, max_evals: int, deadline: float):
+    """Move the meeting places the legs start and end at, where the split
+    leaves them (``found`` is its full result): a pattern search on the
+    exact split.
+
+    The search places meetings by a rule (in free terrain on the UAV's
+    way near a smoothed tour, on a road at the node of least detour for
+    the gap, :meth:`~uavugv.planners.meetings.Context.entries`), which
+    weighs the UAV's detour, not the UGV's drive or the fuel. Here each
+    place a leg meets at moves, in free terrain by each of
+    ``POLISH_STEPS`` in ``POLISH_DIRECTIONS`` directions (a step at a
+    time, largest first), on a road to each of its ``POLISH_NODES``
+    nearest nodes; a move is kept when the split's mission is shorter,
+    sweep after sweep until none is. ``max_evals`` splits at most (a
+    count, so the result is deterministic; ``deadline``, a
+    ``time.perf_counter`` value, caps it). Returns ``found`` with the
+    moved entries.
+    """
+    cost, e, legs, fronts = found
+    if ctx.free:
+        angles = 2 * np.pi * np.arange(POLISH_DIRECTIONS) / POLISH_DIRECTIONS
+        unit = np.column_stack([np.cos(angles), np.sin(angles)])
+        rounds = [unit * step for step in POLISH_STEPS]
+    else:
+        sites = ctx.ground.sites
+        rounds = [None]
+    last = len(e.kind) - 1
+    evals = 0
+
+    def left() -> bool:
+        return evals < max_evals and time.perf_counter() <= deadline
+
+    def moves(k, shifts):
+        if shifts is not None:
+            return [(e.xy_array[k] + d, e.site[k]) for d in shifts]
+        near = np.argsort(np.hypot(*(sites - e.xy_array[k]).T), kind="stable")
+        return [
+            (sites[q], int(q))
+            for q in near[: POLISH_NODES + 1]
+            if q != e.site[k]
+        ]
+
+    for shifts in rounds:
+        moved = True
+        while moved and left():
+            moved = False
+            for k in sorted({k for leg in legs for k in leg}):
+                if e.kind[k] != MEET or k in (0, last):
+                    continue
+                for xy_k, site_k in moves(k, shifts):
+                    if not left():
+                        break
+                    xy, site = e.xy_array.copy(), e.site_array.copy()
+                    xy[k], site[k] = xy_k, site_k
+                    cand = Entries(xy, site, e.kind_array, e.point_array)
+                    evals += 1
+                    trial = split(ctx, cand, (e, fronts), full=False)
+                    if trial is None or trial[0] >= cost - 1e-6:
+                        continue
+                    cost, legs, fronts = split(ctx, cand, (e, fronts))
+                    e, moved = cand, True
+                    break
+    return cost, e, legs, fronts
+
+
 def _each_once(order) -> tuple[int, ...]:
     """``order`` with each point at its first place only: the search's
     orders hold every point once."""
@@ -370,4 +447,10 @@ def rendezvous(
     if best is None:
         return None
     sol, found = improve(ctx, *best, deadline=start + time_limit)
+    found = polish(
+        ctx,
+        found,
+        max_evals=options.polish_evals,
+        deadline=start + time_limit,
+    )
     return build(ctx, sol, found[1], found[2])
