@@ -4,12 +4,16 @@ and UGVs on the free and road suites (medium and large).
 Usage::
 
     python benchmarks/bench_fleets.py [--count 5] [--jobs 2]
+        [--suites free road] [--scales medium large]
+        [--fleets 1x1c1 2x1c1 ...] [--name fleets]
 
 Plans ``best`` and ``paper-cp`` with one UAV and one UGV (read back from
 the committed benchmark's plan files, which the same code wrote), 2, 3 and
 4 UAVs on one UGV with one charger, 2 and 4 UAVs with two chargers, and 4
 UAVs on 2 UGVs; writes ``data/results/fleets.{csv,md}`` and the plan files
-under ``data/results/plans`` (fleet plans end in ``-{k}x{m}c{c}``).
+under ``data/results/plans`` (fleet plans end in ``-{k}x{m}c{c}``). The
+options pick a part of that (``--name`` then names its own results, for
+instance ``fleets-free-large``).
 """
 
 from __future__ import annotations
@@ -31,22 +35,44 @@ FLEETS = (
 )
 
 
+def _fleet(label: str) -> tuple[int, int, int]:
+    """``2x1c2`` as (2, 1, 2); ``ValueError`` if it is not such a label."""
+    uavs, rest = label.split("x")
+    ugvs, chargers = rest.split("c")
+    return int(uavs), int(ugvs), int(chargers)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--count", type=int, default=5)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--time-limit", type=float, default=120.0)
+    parser.add_argument("--suites", nargs="+", default=["free", "road"])
+    parser.add_argument("--scales", nargs="+", default=["medium", "large"])
+    parser.add_argument(
+        "--fleets",
+        nargs="+",
+        default=[f"{k}x{m}c{c}" for k, m, c in FLEETS],
+        help="fleets as {uavs}x{ugvs}c{chargers}, e.g. 2x1c2",
+    )
+    parser.add_argument("--name", default="fleets")
     args = parser.parse_args()
+    try:
+        fleets = tuple(_fleet(label) for label in args.fleets)
+    except ValueError:
+        parser.error(
+            f"--fleets takes labels like 2x1c2, got {' '.join(args.fleets)}"
+        )
     matplotlib.use("Agg")
     rows = reproduce(
-        suites=("free", "road"),
-        scales=("medium", "large"),
+        suites=tuple(args.suites),
+        scales=tuple(args.scales),
         count=args.count,
         methods=("paper-cp", "best"),
-        fleets=FLEETS,
+        fleets=fleets,
         jobs=args.jobs,
         out="data/results",
-        name="fleets",
+        name=args.name,
         time_limit=args.time_limit,
         figures=False,
     )
