@@ -207,9 +207,9 @@ class RendezvousOptions:
         In free terrain, also meet between points (on the UAV's way, near
         a smoothed tour), not only at points. Default on.
     polish_evals
-        Splits the final polish of the meeting places may spend (free
-        terrain; :func:`~uavugv.planners.rendezvous.polish`); 0: none.
-        Default 4 000.
+        Splits the final polish of the meeting places may spend
+        (:func:`~uavugv.planners.rendezvous.polish`: in free terrain they
+        move in steps, on a road to nearby nodes); 0: none. Default 4 000.
     """
 
     split_spacing: float = 500.0
