@@ -22,6 +22,7 @@ import argparse
 
 import matplotlib
 
+from uavugv.experiments.report import fleet_of_label
 from uavugv.experiments.reproduce import reproduce
 
 FLEETS = (
@@ -33,13 +34,6 @@ FLEETS = (
     (4, 1, 2),
     (4, 2, 1),
 )
-
-
-def _fleet(label: str) -> tuple[int, int, int]:
-    """``2x1c2`` as (2, 1, 2); ``ValueError`` if it is not such a label."""
-    uavs, rest = label.split("x")
-    ugvs, chargers = rest.split("c")
-    return int(uavs), int(ugvs), int(chargers)
 
 
 def main() -> None:
@@ -58,7 +52,7 @@ def main() -> None:
     parser.add_argument("--name", default="fleets")
     args = parser.parse_args()
     try:
-        fleets = tuple(_fleet(label) for label in args.fleets)
+        fleets = tuple(fleet_of_label(label) for label in args.fleets)
     except ValueError:
         parser.error(
             f"--fleets takes labels like 2x1c2, got {' '.join(args.fleets)}"

@@ -308,11 +308,19 @@ def bound_line(p) -> str:
     )
 
 
+def fleet_of_label(label: str) -> tuple[int, int, int]:
+    """(uavs, ugvs, chargers) of a ``{uavs}x{ugvs}c{chargers}`` label
+    (:func:`~uavugv.experiments.runner.fleet_label`): ``2x1c2`` is
+    (2, 1, 2); ``ValueError`` if it is not such a label."""
+    uavs, rest = label.split("x")
+    ugvs, chargers = rest.split("c")
+    return int(uavs), int(ugvs), int(chargers)
+
+
 def _fleet_order(label: str):
     """Sort ``{k}x{m}c{c}`` labels by UGVs, then UAVs, then chargers."""
-    k, rest = label.split("x")
-    m, c = rest.split("c")
-    return int(m), int(k), int(c)
+    k, m, c = fleet_of_label(label)
+    return m, k, c
 
 
 def _column(by, group, names, fleet, key) -> list[float]:

@@ -64,11 +64,18 @@ def _positive(group: str, name: str, value) -> None:
         raise InputError(f"{label} must be positive, got {value!r}")
 
 
-def _whole(group: str, name: str, value) -> None:
+def _whole(
+    group: str, name: str, value, least: int = 1, note: str = ""
+) -> None:
+    """A whole number at least ``least``; ``note`` says what the least
+    means, in the message."""
     ok = isinstance(value, int) and not isinstance(value, bool)
-    if not (ok and value >= 1):
+    if not (ok and value >= least):
         label = f"{group} {name}".strip().replace("_", " ")
-        raise InputError(f"{label} must be a whole number >= 1, got {value!r}")
+        means = f" ({note})" if note else ""
+        raise InputError(
+            f"{label} must be a whole number >= {least}{means}, got {value!r}"
+        )
 
 
 @dataclass(frozen=True)
@@ -232,12 +239,9 @@ class RendezvousOptions:
             "neighbours",
         ):
             _whole("rendezvous", name, getattr(self, name))
-        p = self.polish_evals
-        if not (isinstance(p, int) and not isinstance(p, bool) and p >= 0):
-            raise InputError(
-                "rendezvous polish evals must be a whole number >= 0 (0: "
-                f"no polish), got {p!r}"
-            )
+        _whole(
+            "rendezvous", "polish_evals", self.polish_evals, 0, "0: no polish"
+        )
         if not isinstance(self.free_meets, bool):
             raise InputError(
                 f"rendezvous free_meets must be true or false, got "
@@ -308,12 +312,7 @@ class PlannerOptions:
             raise InputError(
                 f"exact_up_to is at most 7 (the search is factorial), got {e}"
             )
-        w = self.workers
-        if not (isinstance(w, int) and not isinstance(w, bool) and w >= 0):
-            raise InputError(
-                f"workers must be a whole number >= 0 (0: one per core), "
-                f"got {w!r}"
-            )
+        _whole("", "workers", self.workers, 0, "0: one per core")
         if not isinstance(self.allow_ride, bool):
             raise InputError(
                 f"allow_ride must be true or false, got {self.allow_ride!r}"
