@@ -52,13 +52,15 @@ class LowerBound:
     UAV's work for the points only it can visit, the tour bound, their
     maximum ``bound`` and, for one UAV and one UGV, the standing bound
     (:mod:`uavugv.solvers.standing`; 0 for fleets and for plan files
-    written before it, which have none)."""
+    written before it, which have none) and the reach bound
+    (:mod:`uavugv.solvers.reach`; 0 in plan files written before it)."""
 
     farthest: float
     work: float
     tour: float
     bound: float
     standing: float = 0.0
+    reach: float = 0.0
 
     def to_dict(self) -> dict:
         return {
@@ -66,6 +68,7 @@ class LowerBound:
             "work": self.work,
             "tour": self.tour,
             "standing": self.standing,
+            "reach": self.reach,
             "bound": self.bound,
         }
 
@@ -164,6 +167,7 @@ class PlanInfo:
                     float(bound["tour"]),
                     float(bound["bound"]),
                     float(bound.get("standing", 0.0)),
+                    float(bound.get("reach", 0.0)),
                 )
             )
             gap = work.pop("gap", None)

@@ -8,7 +8,7 @@ UAVs as a team.
    end there, so a sector keeps each team's tour short); of several
    rotations of the cuts, the one whose largest team lower bound
    (:func:`~uavugv.solvers.bounds.fleet_lower_bound` of the team, without
-   the standing bound) is least is kept.
+   the standing and reach bounds) is least is kept.
    UAV ``i`` joins team ``i mod m``.
 2. **Each team's mission.** A team of one UAV is planned as today
    (``plan_one``, the one-UAV methods). A team of several UAVs flies the
@@ -103,10 +103,13 @@ def _team_bound(scenario, fleet, team: Team) -> float:
         return 0.0
     sub = _sub_scenario(scenario, team.points)
     uav = fleet.uavs[team.uavs[0]] if team.uavs else fleet.uavs[0]
-    # Without the standing bound: its programs cost a second a team, and
-    # the division scores many candidate teams.
+    # Without the standing and reach bounds: their programs and road
+    # searches cost up to a second a team, and the division scores many
+    # candidate teams.
     ugv = fleet.ugvs[team.ugv]
-    return fleet_lower_bound(sub, (uav,), (ugv,), standing=False).bound
+    return fleet_lower_bound(
+        sub, (uav,), (ugv,), standing=False, reach=False
+    ).bound
 
 
 def _sub_scenario(scenario: Scenario, ids) -> Scenario:

@@ -8,11 +8,13 @@
 - :mod:`~uavugv.solvers.sorties`: one subproblem's E-VRPTW.
 - :mod:`~uavugv.solvers.bounds`: a lower bound on any mission;
   :mod:`~uavugv.solvers.standing` its standing part (a linear programme),
-  :mod:`~uavugv.solvers.held_karp` the tour bound both use.
+  :mod:`~uavugv.solvers.reach` its reach part (how far the UGVs must
+  drive), :mod:`~uavugv.solvers.held_karp` the tour bound all use.
 - :mod:`~uavugv.solvers.routing`: search parameters shared by the
   routing models.
 
-May import: :mod:`uavugv.model`, :mod:`uavugv.errors`, numpy, OR-Tools;
-never planners, views, experiments or the command line. OR-Tools types
-never leave these modules: every solver returns a frozen result object.
+May import: :mod:`uavugv.model`, :mod:`uavugv.errors`, numpy, scipy,
+OR-Tools; never planners, views, experiments or the command line.
+OR-Tools types never leave these modules: every solver returns a frozen
+result object.
 """

@@ -55,6 +55,10 @@ then riding, or flying and recharging.)
 **Standing.** For one UAV and one UGV, the larger of these and the
 standing bound (:mod:`uavugv.solvers.standing`), which charges the UGV
 for the time it stands while the UAV recharges on it.
+
+**Reach.** And the reach bound (:mod:`uavugv.solvers.reach`): every point
+lies within half a UAV's range of a UGV's way, which on a road network
+with far-flung points makes the UGVs drive far.
 """
 
 from __future__ import annotations
@@ -67,6 +71,7 @@ from ..model.info import LowerBound
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
 from .held_karp import ascent_steps, held_karp_ascent
+from .reach import reach_time
 from .standing import standing_bound
 
 
@@ -133,7 +138,11 @@ def _rate(uav: UAV) -> float:
 
 
 def fleet_lower_bound(
-    scenario: Scenario, uavs, ugvs, standing: bool = True
+    scenario: Scenario,
+    uavs,
+    ugvs,
+    standing: bool = True,
+    reach: bool = True,
 ) -> LowerBound:
     """The bounds of :func:`mission_lower_bound` for ``k`` UAVs and ``m``
     UGVs, each valid for every feasible fleet plan.
@@ -151,6 +160,9 @@ def fleet_lower_bound(
     solves a few small programs, which the fleet planner's division of the
     points, scoring many candidate teams, does without): the standing
     bound; 0 otherwise.
+    **Reach** (only if ``reach``: it searches the road from every point):
+    the reach bound (:mod:`uavugv.solvers.reach`), for any fleet; 0
+    otherwise.
     With one UAV and one UGV these are the module docstring's bounds.
     """
     if scenario.n_points == 0:
@@ -176,8 +188,14 @@ def fleet_lower_bound(
     stand = 0.0
     if standing and k == 1 and len(ugvs) == 1:
         stand = standing_bound(scenario, uavs[0], ugvs[0], _rate(uavs[0]))
+    drive = reach_time(scenario, uavs, ugvs) if reach else 0.0
     return LowerBound(
-        farthest, work, tour, max(farthest, work, tour, stand), stand
+        farthest,
+        work,
+        tour,
+        max(farthest, work, tour, stand, drive),
+        stand,
+        drive,
     )
 
 

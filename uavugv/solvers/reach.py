@@ -1,0 +1,190 @@
+"""The reach bound: how far the UGVs must drive so that the UAVs can reach
+every point.
+
+Notation: ``R`` a UAV's range (its usable energy flown at its speed), ``r
+= R / 2`` its coverage radius, the largest of the fleet's; ``v_g`` the
+fastest UGV's speed, ``m`` the number of UGVs.
+
+**Every point lies within r of a UGV's way.** A point the UAV visits lies
+on a flight that takes off at a place ``p`` and lands at ``q``, each on a
+UGV (which stood or drove there) or at the depot (where every UGV starts):
+flying straight, ``|pP| + |Pq| <= R``, so ``min(|pP|, |Pq|) <= r``. A point
+a UGV visits lies on its way. So for every point ``P`` some UGV passes
+through ``N(P)``, the places it can stand within ``r`` of ``P``: in free
+terrain the disk of radius ``r``, on a road network the parts of the road
+edges inside that disk (intervals, computed exactly).
+
+**One UGV.** Its way is a closed walk from the depot through every
+``N(P)``. Take the points in the order the walk first enters their
+``N(P)``: the walk between two consecutive first entries is at least the
+shortest distance between the two sets, ``D(P, Q)``, and from and back to
+the depot at least ``D(o, P)``. So the walk is at least the shortest
+closed tour through the depot and the points under the costs ``D``, and
+that through any subset of the points. ``D`` need not satisfy the triangle
+inequality (overlapping sets are at distance 0, far ends of a chain of
+them are not), so Held and Karp's bound on all points can be as small as
+0; on a subset of points whose sets lie apart it is not. The bound is the
+best over a few such subsets (:data:`APART`: the points farthest from the
+depot first, each kept if its set lies more than a fraction of ``r`` from
+those kept; at most two points: the exact tour), and at least twice the
+farthest ``D(o, P)``.
+
+Distances: in free terrain ``D(P, Q) = max(0, |PQ| - 2 r)``, ``D(o, P) =
+max(0, |oP| - r)``. On a road, a place ``x`` of ``N(P)`` on an edge
+``(u, v)`` at ``s1 <= |ux|`` and ``|vx| >= L - s2`` (the edge's interval
+``[s1, s2]``) reaches any place off that edge through ``u`` or ``v``, so a
+shortest-path search from a source joined to every such ``u`` at ``s1``
+and ``v`` at ``L - s2`` gives, at every node, no more than its distance
+from ``N(P)``; two sets on one edge are also no farther apart than the gap
+between their intervals.
+
+**Several UGVs.** Their walks all pass through the depot, so together they
+form a connected closed walk through every ``N(P)``: the longest of the
+``m`` is at least the bound ``W`` over ``m``, and one of them reaches the
+farthest set and comes back. So ``T >= max(W / m, 2 max D(o, P)) / v_g``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model.geometry import distance_matrix
+from ..model.scenario import Scenario
+from .held_karp import ascent_steps, held_karp_ascent
+
+#: How far apart (fractions of the coverage radius) the sets of the points
+#: of a subset must lie; each gives a valid bound, the best is kept.
+APART = (0.0, 0.25, 0.5, 1.0)
+
+
+def reach_time(scenario: Scenario, uavs, ugvs) -> float:
+    """The reach bound on the mission time (module docstring), s; 0 without
+    points."""
+    if scenario.n_points == 0:
+        return 0.0
+    radius = max(u.coverage_radius for u in uavs)
+    d = set_distances(scenario, radius)
+    walk = subset_tour_bound(d, radius)
+    farthest = 2 * float(d[0, 1:].max())
+    return max(walk / len(ugvs), farthest) / max(g.speed for g in ugvs)
+
+
+def set_distances(scenario: Scenario, radius: float) -> np.ndarray:
+    """(n + 1, n + 1) lower bounds on the distance a UGV drives between
+    ``N(P)`` and ``N(Q)`` (row and column 0: the depot), m; 0 where a set is
+    empty or out of reach (module docstring)."""
+    points = scenario.points
+    depot = np.asarray(scenario.depot, dtype=float)
+    n = len(points)
+    d = np.zeros((n + 1, n + 1))
+    if scenario.road is None:
+        d[0, 1:] = d[1:, 0] = np.maximum(
+            np.hypot(*(points - depot).T) - radius, 0.0
+        )
+        d[1:, 1:] = np.maximum(distance_matrix(points) - 2 * radius, 0.0)
+    else:
+        d[:] = _road_set_distances(scenario, radius)
+    d[~np.isfinite(d)] = 0.0
+    np.fill_diagonal(d, 0.0)
+    return d
+
+
+def _intervals(point, nodes, edges, radius):
+    """Which edges pass within ``radius`` of ``point``, and the interval
+    ``[s1, s2]`` of each (distances from the edge's first node) inside the
+    disk; and the edges' lengths."""
+    a, b = nodes[edges[:, 0]], nodes[edges[:, 1]]
+    length = np.hypot(*(b - a).T)
+    unit = (b - a) / np.maximum(length, 1e-12)[:, None]
+    rel = point[None] - a
+    along = (rel * unit).sum(axis=1)
+    across2 = np.maximum((rel * rel).sum(axis=1) - along * along, 0.0)
+    half = np.sqrt(np.maximum(radius * radius - across2, 0.0))
+    s1 = np.clip(along - half, 0.0, length)
+    s2 = np.clip(along + half, 0.0, length)
+    hit = (
+        (across2 <= radius * radius)
+        & (along + half >= 0.0)
+        & (along - half <= length)
+    )
+    return hit, s1, s2, length
+
+
+def _road_set_distances(scenario: Scenario, radius: float) -> np.ndarray:
+    """:func:`set_distances` on a road network: a search from each set."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    road = scenario.road
+    nodes, edges = road.nodes, road.edges
+    n_nodes, n = len(nodes), scenario.n_points
+    d = np.full((n + 1, n + 1), np.inf)
+    if len(edges) == 0:
+        return d
+    sets = [_intervals(p, nodes, edges, radius) for p in scenario.points]
+    length = sets[0][3]
+    rows = np.concatenate([edges[:, 0], edges[:, 1]])
+    cols = np.concatenate([edges[:, 1], edges[:, 0]])
+    weights = np.concatenate([length, length])
+    # The source is node n_nodes; a zero weight would read as no edge, so
+    # every source edge is a micrometre longer, taken off after.
+    lift = 1e-6
+    reach = np.full((n, n_nodes), np.inf)
+    for k, (hit, s1, s2, span) in enumerate(sets):
+        e = np.flatnonzero(hit)
+        if not len(e):
+            continue
+        graph = coo_matrix(
+            (
+                np.concatenate(
+                    [weights, s1[e] + lift, span[e] - s2[e] + lift]
+                ),
+                (
+                    np.concatenate([rows, np.full(2 * len(e), n_nodes)]),
+                    np.concatenate([cols, edges[e, 0], edges[e, 1]]),
+                ),
+            ),
+            shape=(n_nodes + 1, n_nodes + 1),
+        ).tocsr()
+        found = dijkstra(graph, directed=True, indices=n_nodes)[:n_nodes]
+        reach[k] = np.maximum(found - lift, 0.0)
+    d[0, 1:] = reach[:, scenario.depot_node]
+    for q, (hit, s1, s2, span) in enumerate(sets):
+        e = np.flatnonzero(hit)
+        if not len(e):
+            continue
+        through = np.minimum(
+            reach[:, edges[e, 0]] + s1[e][None],
+            reach[:, edges[e, 1]] + (span[e] - s2[e])[None],
+        ).min(axis=1)
+        for p, (hit_p, a1, a2, _) in enumerate(sets):
+            both = hit & hit_p
+            if both.any():
+                gap = np.maximum(np.maximum(s1 - a2, a1 - s2), 0.0)[both]
+                through[p] = min(through[p], float(gap.min()))
+        d[1:, q + 1] = through
+    d[1:, 0] = d[0, 1:]
+    return np.minimum(d, d.T)
+
+
+def subset_tour_bound(d: np.ndarray, radius: float) -> float:
+    """A lower bound on the shortest closed tour from node 0 through every
+    node under the costs ``d`` (the set distances), m: the best over the
+    subsets of :data:`APART` (module docstring), and twice the farthest
+    node."""
+    best = 2 * float(d[0, 1:].max()) if len(d) > 1 else 0.0
+    order = np.argsort(-d[0, 1:], kind="stable") + 1
+    for fraction in APART:
+        kept: list[int] = []
+        for p in order.tolist():
+            if all(d[p, c] > fraction * radius for c in kept):
+                kept.append(p)
+        sub = d[np.ix_([0, *kept], [0, *kept])]
+        if len(sub) == 2:
+            value = 2 * float(sub[0, 1])
+        elif len(sub) == 3:
+            value = float(sub[0, 1] + sub[1, 2] + sub[2, 0])
+        else:
+            value = held_karp_ascent(sub, ascent_steps(len(sub)))
+        best = max(best, value)
+    return best
