@@ -119,12 +119,26 @@ def plan(
         if progress:
             progress(method, result.mission_time)
         return result
-    uav, ugv = fleet.uavs[0], fleet.ugvs[0]
+    return _single(
+        scenario, method, fleet.uavs[0], fleet.ugvs[0], options, progress
+    )
+
+
+def _single(
+    scenario, method, uav, ugv, options, progress=None, bound: bool = True
+) -> Plan:
+    """One UAV and one UGV: the plan, with its lower bound unless
+    ``bound`` is off (a fleet's team, whose bound the fleet replaces)."""
+    # The bound first, inside the time limit, so that ``time_limit``
+    # bounds the whole call (the planning gets what the bound left); the
+    # compute time is the planning's.
     start = time.perf_counter()
+    lower = mission_lower_bound(scenario, uav, ugv) if bound else None
+    planning = time.perf_counter()
     # Tours are shared within one plan (best asks for some twice), not
     # across plans, so that every plan's compute time is its own.
     clear_tour_cache()
-    budget = Budget(options.time_limit)
+    budget = Budget(_left(options.time_limit, start))
     ground = Ground.of(scenario)
     if method == "ugv-only":
         result = ugv_only(ground, uav, ugv, options, budget)
@@ -134,27 +148,42 @@ def plan(
         result = paper(ground, uav, ugv, options, budget, method)
     if progress and method != "best":
         progress(method, result.mission_time)
-    # The compute time is the planning's; the bound after it is a report
-    # on the plan (up to a second at large scale), not part of making it.
-    compute = time.perf_counter() - start
-    bound = mission_lower_bound(scenario, uav, ugv)
-    gap = (
-        1 - bound.bound / result.mission_time
-        if result.mission_time > 0
-        else 0.0
-    )
+    compute = time.perf_counter() - planning
+    gap = None
+    if lower is not None:
+        gap = (
+            1 - lower.bound / result.mission_time
+            if result.mission_time > 0
+            else 0.0
+        )
     info = result.info.replace(
-        lower_bound=bound, gap=gap, compute_time=compute
+        lower_bound=lower, gap=gap, compute_time=compute
     )
     return result.replace(info=info)
 
 
+def _left(time_limit: float, start: float) -> float:
+    """What is left of ``time_limit`` since ``start`` (at least 10 ms,
+    the least a solver call is given)."""
+    return max(0.01, time_limit - (time.perf_counter() - start))
+
+
+def _team_plan(scenario, method, *, uav, ugv, options) -> Plan:
+    """A fleet team's one-UAV plan: without the lower bound, which the
+    fleet's bound replaces."""
+    return _single(scenario, method, uav, ugv, options, bound=False)
+
+
 def _fleet(scenario, fleet, method, options) -> FleetPlan:
-    """A fleet mission: teams, each planned by :func:`plan`."""
+    """A fleet mission: teams, each planned as one UAV and one UGV."""
     start = time.perf_counter()
-    result = plan_fleet(scenario, fleet, method, plan, options=options)
-    compute = time.perf_counter() - start
     bound = fleet_lower_bound(scenario, fleet.uavs, fleet.ugvs)
+    planning = time.perf_counter()
+    within = options.with_overrides(
+        time_limit=_left(options.time_limit, start)
+    )
+    result = plan_fleet(scenario, fleet, method, _team_plan, options=within)
+    compute = time.perf_counter() - planning
     mission = result.mission_time
     info = result.info.replace(
         lower_bound=bound,
