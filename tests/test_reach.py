@@ -18,7 +18,12 @@ from uavugv.solvers.bounds import (
     fleet_lower_bound,
     mission_lower_bound,
 )
-from uavugv.solvers.reach import reach_time, set_distances, subset_tour_bound
+from uavugv.solvers.reach import (
+    SLACK,
+    reach_time,
+    set_distances,
+    subset_tour_bound,
+)
 
 
 def _walk(scenario, radius):
@@ -139,7 +144,7 @@ def test_several_ugvs_share_the_walk():
         ),
     )
     uav, ugv = UAV(), UGV()
-    r = uav.coverage_radius
+    r = uav.coverage_radius + SLACK
     one = reach_time(s, (uav,), (ugv,))
     assert one == pytest.approx(4 * (20_000.0 - r) / ugv.speed)
     two = reach_time(s, (uav, uav), (ugv, ugv))

@@ -9,10 +9,11 @@ fastest UGV's speed, ``m`` the number of UGVs.
 on a flight that takes off at a place ``p`` and lands at ``q``, each on a
 UGV (which stood or drove there) or at the depot (where every UGV starts):
 flying straight, ``|pP| + |Pq| <= R``, so ``min(|pP|, |Pq|) <= r``. A point
-a UGV visits lies on its way. So for every point ``P`` some UGV passes
-through ``N(P)``, the places it can stand within ``r`` of ``P``: in free
-terrain the disk of radius ``r``, on a road network the parts of the road
-edges inside that disk (intervals, computed exactly).
+a UGV visits lies on its way. (A visit counts within a metre of the
+point, so ``r`` is taken :data:`SLACK` larger.) So for every point ``P``
+some UGV passes through ``N(P)``, the places it can stand within ``r`` of
+``P``: in free terrain the disk of radius ``r``, on a road network the
+parts of the road edges inside that disk (intervals, computed exactly).
 
 **One UGV.** Its way is a closed walk from the depot through every
 ``N(P)``. Take the points in the order the walk first enters their
@@ -48,7 +49,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model.geometry import distance_matrix
+from ..model.geometry import SAME_PLACE, distance_matrix
 from ..model.scenario import Scenario
 from .held_karp import ascent_steps, held_karp_ascent
 
@@ -56,13 +57,17 @@ from .held_karp import ascent_steps, held_karp_ascent
 #: of a subset must lie; each gives a valid bound, the best is kept.
 APART = (0.0, 0.25, 0.5, 1.0)
 
+#: Added to the coverage radius, m: a visit counts within SAME_PLACE of the
+#: point, and positions and energies within tolerances far below a metre.
+SLACK = 2 * SAME_PLACE
+
 
 def reach_time(scenario: Scenario, uavs, ugvs) -> float:
     """The reach bound on the mission time (module docstring), s; 0 without
     points."""
     if scenario.n_points == 0:
         return 0.0
-    radius = max(u.coverage_radius for u in uavs)
+    radius = max(u.coverage_radius for u in uavs) + SLACK
     d = set_distances(scenario, radius)
     walk = subset_tour_bound(d, radius)
     farthest = 2 * float(d[0, 1:].max())
