@@ -132,13 +132,13 @@ def _single(
     # The bound first, inside the time limit, so that ``time_limit``
     # bounds the whole call (the planning gets what the bound left); the
     # compute time is the planning's.
-    start = time.perf_counter()
+    whole = Budget(options.time_limit)
     lower = mission_lower_bound(scenario, uav, ugv) if bound else None
     planning = time.perf_counter()
     # Tours are shared within one plan (best asks for some twice), not
     # across plans, so that every plan's compute time is its own.
     clear_tour_cache()
-    budget = Budget(_left(options.time_limit, start))
+    budget = Budget(whole.cap(options.time_limit))
     ground = Ground.of(scenario)
     if method == "ugv-only":
         result = ugv_only(ground, uav, ugv, options, budget)
@@ -162,12 +162,6 @@ def _single(
     return result.replace(info=info)
 
 
-def _left(time_limit: float, start: float) -> float:
-    """What is left of ``time_limit`` since ``start`` (at least 10 ms,
-    the least a solver call is given)."""
-    return max(0.01, time_limit - (time.perf_counter() - start))
-
-
 def _team_plan(scenario, method, *, uav, ugv, options) -> Plan:
     """A fleet team's one-UAV plan: without the lower bound, which the
     fleet's bound replaces."""
@@ -176,12 +170,10 @@ def _team_plan(scenario, method, *, uav, ugv, options) -> Plan:
 
 def _fleet(scenario, fleet, method, options) -> FleetPlan:
     """A fleet mission: teams, each planned as one UAV and one UGV."""
-    start = time.perf_counter()
+    whole = Budget(options.time_limit)
     bound = fleet_lower_bound(scenario, fleet.uavs, fleet.ugvs)
     planning = time.perf_counter()
-    within = options.with_overrides(
-        time_limit=_left(options.time_limit, start)
-    )
+    within = options.with_overrides(time_limit=whole.cap(options.time_limit))
     result = plan_fleet(scenario, fleet, method, _team_plan, options=within)
     compute = time.perf_counter() - planning
     mission = result.mission_time

@@ -94,16 +94,16 @@ def set_distances(scenario: Scenario, radius: float) -> np.ndarray:
     return d
 
 
-def _intervals(point, nodes, edges, radius):
-    """Which edges pass within ``radius`` of ``point``, and the interval
-    ``[s1, s2]`` of each (distances from the edge's first node) inside the
-    disk; and the edges' lengths."""
+def _intervals(points, nodes, edges, radius):
+    """Per point and edge, whether the edge passes within ``radius`` of the
+    point, and the interval ``[s1, s2]`` of it (distances from the edge's
+    first node) inside the disk, each (n, E); and the edges' lengths."""
     a, b = nodes[edges[:, 0]], nodes[edges[:, 1]]
     length = np.hypot(*(b - a).T)
     unit = (b - a) / np.maximum(length, 1e-12)[:, None]
-    rel = point[None] - a
-    along = (rel * unit).sum(axis=1)
-    across2 = np.maximum((rel * rel).sum(axis=1) - along * along, 0.0)
+    rel = points[:, None, :] - a[None]
+    along = (rel * unit[None]).sum(axis=2)
+    across2 = np.maximum((rel * rel).sum(axis=2) - along * along, 0.0)
     half = np.sqrt(np.maximum(radius * radius - across2, 0.0))
     s1 = np.clip(along - half, 0.0, length)
     s2 = np.clip(along + half, 0.0, length)
@@ -126,8 +126,9 @@ def _road_set_distances(scenario: Scenario, radius: float) -> np.ndarray:
     d = np.full((n + 1, n + 1), np.inf)
     if len(edges) == 0:
         return d
-    sets = [_intervals(p, nodes, edges, radius) for p in scenario.points]
-    length = sets[0][3]
+    hit, s1, s2, length = _intervals(scenario.points, nodes, edges, radius)
+    # From each edge's ends to the interval on it.
+    to_u, to_v = s1, length - s2
     rows = np.concatenate([edges[:, 0], edges[:, 1]])
     cols = np.concatenate([edges[:, 1], edges[:, 0]])
     weights = np.concatenate([length, length])
@@ -135,14 +136,14 @@ def _road_set_distances(scenario: Scenario, radius: float) -> np.ndarray:
     # every source edge is a micrometre longer, taken off after.
     lift = 1e-6
     reach = np.full((n, n_nodes), np.inf)
-    for k, (hit, s1, s2, span) in enumerate(sets):
-        e = np.flatnonzero(hit)
+    for k in range(n):
+        e = np.flatnonzero(hit[k])
         if not len(e):
             continue
         graph = coo_matrix(
             (
                 np.concatenate(
-                    [weights, s1[e] + lift, span[e] - s2[e] + lift]
+                    [weights, to_u[k, e] + lift, to_v[k, e] + lift]
                 ),
                 (
                     np.concatenate([rows, np.full(2 * len(e), n_nodes)]),
@@ -154,20 +155,18 @@ def _road_set_distances(scenario: Scenario, radius: float) -> np.ndarray:
         found = dijkstra(graph, directed=True, indices=n_nodes)[:n_nodes]
         reach[k] = np.maximum(found - lift, 0.0)
     d[0, 1:] = reach[:, scenario.depot_node]
-    for q, (hit, s1, s2, span) in enumerate(sets):
-        e = np.flatnonzero(hit)
+    for q in range(n):
+        e = np.flatnonzero(hit[q])
         if not len(e):
             continue
         through = np.minimum(
-            reach[:, edges[e, 0]] + s1[e][None],
-            reach[:, edges[e, 1]] + (span[e] - s2[e])[None],
+            reach[:, edges[e, 0]] + to_u[q, e][None],
+            reach[:, edges[e, 1]] + to_v[q, e][None],
         ).min(axis=1)
-        for p, (hit_p, a1, a2, _) in enumerate(sets):
-            both = hit & hit_p
-            if both.any():
-                gap = np.maximum(np.maximum(s1 - a2, a1 - s2), 0.0)[both]
-                through[p] = min(through[p], float(gap.min()))
-        d[1:, q + 1] = through
+        # Sets on one edge: the gap between their intervals.
+        gap = np.maximum(np.maximum(s1[q] - s2, s1 - s2[q]), 0.0)
+        gap = np.where(hit & hit[q], gap, np.inf).min(axis=1)
+        d[1:, q + 1] = np.minimum(through, gap)
     d[1:, 0] = d[0, 1:]
     return np.minimum(d, d.T)
 
