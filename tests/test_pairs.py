@@ -12,9 +12,19 @@ import pytest
 import uavugv
 from uavugv import UAV, Fleet, FleetPlan
 from uavugv.model.geometry import polyline_length
-from uavugv.planners.pairs import cut_flight, fly_in_turn, fly_together
+from uavugv.planners.pairs import (
+    cut_flight,
+    fly_in_blocks,
+    fly_in_turn,
+    fly_together,
+)
 
-SHARES = {"together": fly_together, "turns": fly_in_turn}
+SHARES = {
+    "together": fly_together,
+    "turns": fly_in_turn,
+    "blocks": fly_in_blocks,
+    "blocks-of-all": lambda *a: fly_in_blocks(*a, block=len(a[4])),
+}
 
 
 def _brute_cut(start, end, coords, uavs, fuel, drive):
@@ -100,10 +110,11 @@ def _fleet_plan(one, share, k, chargers):
     return FleetPlan(one.scenario, fleet, legs, "best", one.info)
 
 
-def test_one_uav_replayed_together_is_the_same_mission(one):
+@pytest.mark.parametrize("how", ["together", "blocks"])
+def test_one_uav_replayed_is_the_same_mission(one, how):
     """With one UAV, the replay is the one-UAV mission again: valid, and
     no longer (charging only what each flight needs loses nothing)."""
-    shared = _fleet_plan(one, fly_together, 1, 1)
+    shared = _fleet_plan(one, SHARES[how], 1, 1)
     assert shared is not None
     assert uavugv.verify(shared).ok, str(uavugv.verify(shared))
     assert shared.mission_time <= one.mission_time + 1e-6
@@ -135,3 +146,26 @@ def test_best_for_two_uavs_is_at_least_as_fast_as_their_shared_mission():
     assert uavugv.verify(pair).ok, str(uavugv.verify(pair))
     assert together.mission_time < single.mission_time - 1.0
     assert pair.mission_time <= together.mission_time + 1e-6
+
+
+def test_blocks_share_the_flights_and_the_standing():
+    """In blocks of two on two chargers, every other flight is the second
+    UAV's, and on a mission planned for a UAV that charges twice as fast
+    the UGV stands less than in the one UAV's own mission: the two charge
+    side by side."""
+    scenario = uavugv.free_scenario("small", 20, seed=5)
+    budget = {"time_limit": 60, "rendezvous_max_evals": 3000}
+    fast = UAV().replace(recharge=uavugv.RechargeModel(power=2 * 311.0))
+    planned = uavugv.plan(scenario, "best", uav=fast, **budget)
+    one = uavugv.plan(scenario, "best", **budget)
+    shared = _fleet_plan(planned.replace(uav=UAV()), fly_in_blocks, 2, 2)
+    assert shared is not None
+    report = uavugv.verify(shared)
+    assert report.ok, str(report)
+    flights = {
+        v: sum(g.mode.value == "fly" for g in shared.legs[v])
+        for v in ("uav1", "uav2")
+    }
+    assert flights["uav1"] - flights["uav2"] in (0, 1)
+    assert planned.metrics.flights == sum(flights.values())
+    assert shared.metrics.ugv_wait_time < one.metrics.ugv_wait_time

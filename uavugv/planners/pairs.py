@@ -17,8 +17,13 @@ charge is done and every UAV landing there is on board.
 - :func:`fly_in_turn`: flight ``n`` by UAV ``n mod k``, landing where that
   UAV is next needed, so each UAV has ``k`` UGV moves per flight and the
   UGV stands for one UAV's charge at a time.
+- :func:`fly_in_blocks`: the flights in blocks of ``b`` consecutive ones,
+  a UAV each, all launched where the block's first flight is and landing
+  where its last lands, so that they fly side by side and charge side by
+  side on ``b`` chargers; the mission to share is one planned for a UAV
+  that charges ``b`` times as fast.
 
-Both are candidates of ``best`` for fleets; the planner keeps one only
+All are candidates of ``best`` for fleets; the planner keeps one only
 where it is faster than the one-UAV plan.
 """
 
@@ -498,3 +503,86 @@ def _next_uav(points, uavs, stands, flights, f: Flight, n: int):
         if energy <= u.usable_energy * (1 - 1e-9):
             return [Sortie(n % k, land, f.visits, path)]
     return None
+
+
+def fly_in_blocks(
+    points: np.ndarray,
+    depot: Point,
+    uav_legs,
+    ugv_legs,
+    uavs: list[UAV],
+    chargers: int,
+    ugv_id: str,
+    block: int | None = None,
+) -> tuple[list[tuple[Leg, ...]], tuple[Leg, ...]] | None:
+    """The flights of a one-UAV mission flown in blocks: ``block``
+    consecutive flights (default ``min(k, chargers)``) at once, flight
+    ``i`` of block ``j`` by UAV ``(j * block + i) mod k``.
+
+    Each flight of a block is launched where the block's first one was
+    and lands where its last one did, if its UAV's battery reaches that
+    far; else it keeps its own launch, or its own landing place, or both
+    (in that order). The UAVs of a block then fly side by side while the
+    UGV drives the block's moves without standing between them, and land
+    together, to charge side by side: with ``block`` chargers a block
+    costs the UGV about one flight's charge where the one-UAV mission
+    stood for ``block``, which is the mission of a UAV that charges
+    ``block`` times as fast.
+
+    Returns
+    -------
+    tuple or None
+        Each UAV's legs and the UGV's legs; ``None`` where the mission's
+        flights are not anchored to the UGV's stands, a flight does not
+        fit its UAV's battery or a UAV is wanted while still in the air.
+    """
+    k = len(uavs)
+    size = max(1, min(k, chargers) if block is None else min(block, k))
+    stands, drives = route_of(ugv_legs)
+    last = stands[-1]
+    # The UAV may land at the route's end after the UGV has arrived.
+    stands[-1] = Stand(last.at, last.arrival, float("inf"), last.visits)
+    flights = flights_of(uav_legs, stands)
+    stands[-1] = last
+    if flights is None:
+        return None
+    placed: list[tuple[Flight, Sortie]] = []
+    for j in range(0, len(flights), size):
+        group = flights[j : j + size]
+        first, final = group[0].launch, group[-1].land
+        for i, f in enumerate(group):
+            who = (j + i) % k
+            u = uavs[who]
+            coords = [tuple(map(float, p)) for p in points[list(f.visits)]]
+            for launch, land in (
+                (first, final),
+                (f.launch, final),
+                (first, f.land),
+                (f.launch, f.land),
+            ):
+                path = (stands[launch].at, *coords, stands[land].at)
+                energy = u.power * polyline_length(path) / u.speed
+                if energy <= u.usable_energy * (1 - 1e-9):
+                    placed.append(
+                        (
+                            Flight(launch, land, f.visits),
+                            Sortie(who, land, f.visits, path),
+                        )
+                    )
+                    break
+            else:
+                return None
+    # The replay takes the flights in the order the UGV reaches their
+    # launches (a block's later flights now leave with its first).
+    placed.sort(key=lambda fs: fs[0].launch)
+    sorties = [s for _, s in placed]
+    return replay(
+        stands,
+        drives,
+        [f for f, _ in placed],
+        lambda _f, n, _r: [sorties[n]],
+        uavs,
+        chargers,
+        ugv_id,
+        depot,
+    )

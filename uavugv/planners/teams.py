@@ -51,7 +51,7 @@ from ..model.mission import Plan
 from ..model.records import FleetDetails, PaperDetails, TeamRecord
 from ..model.scenario import Scenario
 from ..solvers.bounds import fleet_lower_bound, mission_lower_bound
-from .pairs import fly_in_turn, fly_together
+from .pairs import fly_in_blocks, fly_in_turn, fly_together
 from .paper import shared_paper_plans
 from .processes import in_processes, process_count
 from .squad import depot_sorties, paper_squad, planning_uav
@@ -303,6 +303,11 @@ def _plan_team(
     several = len(team.uavs) > 1
     if several and method == "best" and options:
         options += _shared(one, fleet, team, ids)
+    chargers = fleet.chargers[team.ugv]
+    if several and chargers > 1 and method == "best" and _left(deadline) > 0:
+        options += _fast_charged(
+            sub, fleet, team, lead, plan_one, plan_args, ids, _left(deadline)
+        )
     if (
         several
         and method != "ugv-only"
@@ -413,26 +418,30 @@ def _squad(sub, fleet, team, method, plan_one, plan_args, ids):
     return legs, record, list(details.stops), None
 
 
-def _shared(one: Plan, fleet, team: Team, ids) -> list:
-    """The one-UAV plan flown by all the team's UAVs, together (each
-    flight cut between them, charged side by side) and in turn (each
-    flight by the next UAV, landing where it is next needed): the ways
-    of :mod:`uavugv.planners.pairs` that fit."""
+def _shared(one: Plan, fleet, team: Team, ids, tag: str = "best") -> list:
+    """The one-UAV plan flown by all the team's UAVs: together (each
+    flight cut between them, charged side by side), in turn (each flight
+    by the next UAV, landing where it is next needed) and in blocks (as
+    many flights at once as there are chargers, or UAVs): the ways of
+    :mod:`uavugv.planners.pairs` that fit, named ``{tag}+{way}``."""
     ugv_id = fleet.ugv_ids[team.ugv]
     depot = (float(one.scenario.depot[0]), float(one.scenario.depot[1]))
     uavs = tuple(fleet.uav_ids[i] for i in team.uavs)
+    k, chargers = len(team.uavs), fleet.chargers[team.ugv]
+    ways = [("together", fly_together), ("turns", fly_in_turn)]
+    for size in sorted({min(k, chargers), k} - {1}):
+        ways.append(
+            ("blocks", lambda *a, size=size: fly_in_blocks(*a, block=size))
+        )
     out = []
-    for how, share in (
-        ("best+together", fly_together),
-        ("best+turns", fly_in_turn),
-    ):
+    for how, share in ways:
         shared = share(
             one.scenario.points,
             depot,
             one.uav_legs,
             one.ugv_legs,
             [fleet.uavs[i] for i in team.uavs],
-            fleet.chargers[team.ugv],
+            chargers,
             ugv_id,
         )
         if shared is None:
@@ -442,9 +451,35 @@ def _shared(one: Plan, fleet, team: Team, ids) -> list:
         for i, own in zip(team.uavs, uav_legs):
             legs[fleet.uav_ids[i]] = _renumber(own, ids)
         end = max(leg[-1].t1 for leg in legs.values() if leg)
-        record = TeamRecord(ugv_id, uavs, tuple(ids), how, end)
+        record = TeamRecord(ugv_id, uavs, tuple(ids), f"{tag}+{how}", end)
         out.append((legs, record, list(one.stops), one.scenario.road))
     return out
+
+
+def _fast_charged(sub, fleet, team, lead, plan_one, plan_args, ids, left):
+    """The one-UAV ``best`` plan of a UAV that charges ``min(k, c)``
+    times as fast (``k`` UAVs, ``c`` chargers), shared by the team: its
+    recharges stand for the side-by-side charges of a block of flights
+    (:func:`~uavugv.planners.pairs.fly_in_blocks`), so the UGV's route
+    and the flights are made for the team's charging, not one UAV's.
+    Within the ``left`` seconds of the fleet's budget."""
+    times = min(len(team.uavs), fleet.chargers[team.ugv])
+    uav = fleet.uavs[lead]
+    recharge = uav.recharge
+    faster = uav.replace(
+        recharge=replace(
+            recharge, power=recharge.power * times, time=recharge.time / times
+        )
+    )
+    options = plan_args["options"]
+    args = {
+        **plan_args,
+        "options": options.with_overrides(
+            time_limit=max(0.01, min(options.time_limit, left))
+        ),
+    }
+    one = plan_one(sub, "best", uav=faster, ugv=fleet.ugvs[team.ugv], **args)
+    return _shared(one, fleet, team, ids, tag="fast-charged")
 
 
 def _from_one(one: Plan, fleet, team: Team, lead, ids, how: str):
