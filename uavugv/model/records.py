@@ -353,8 +353,10 @@ class TeamRecord:
     method
         How the team's mission was made (``squad``: the paper's mission
         flown by several UAVs; ``best+depot``: helpers on the points near
-        the depot; ``best+together``, ``best+turns``: the one-UAV mission
-        flown by all, :mod:`uavugv.planners.pairs`; otherwise a one-UAV
+        the depot; ``best+together``, ``best+turns``, ``best+blocks``: the
+        one-UAV mission flown by all, :mod:`uavugv.planners.pairs`;
+        ``fast-charged+...``: the same with the mission of a UAV that
+        charges ``min(k, c)`` times as fast; otherwise a one-UAV
         method).
     mission_time
         When the team was back at the depot, s.

@@ -125,7 +125,14 @@ def plan(
 
 
 def _single(
-    scenario, method, uav, ugv, options, progress=None, bound: bool = True
+    scenario,
+    method,
+    uav,
+    ugv,
+    options,
+    progress=None,
+    bound: bool = True,
+    searches_only: bool = False,
 ) -> Plan:
     """One UAV and one UGV: the plan, with its lower bound unless
     ``bound`` is off (a fleet's team, whose bound the fleet replaces)."""
@@ -143,7 +150,9 @@ def _single(
     if method == "ugv-only":
         result = ugv_only(ground, uav, ugv, options, budget)
     elif method == "best":
-        result = _best(ground, uav, ugv, options, budget, progress)
+        result = _best(
+            ground, uav, ugv, options, budget, progress, searches_only
+        )
     else:
         result = paper(ground, uav, ugv, options, budget, method)
     if progress and method != "best":
@@ -162,10 +171,23 @@ def _single(
     return result.replace(info=info)
 
 
-def _team_plan(scenario, method, *, uav, ugv, options) -> Plan:
+def _team_plan(
+    scenario, method, *, uav, ugv, options, searches_only: bool = False
+) -> Plan:
     """A fleet team's one-UAV plan: without the lower bound, which the
-    fleet's bound replaces."""
-    return _single(scenario, method, uav, ugv, options, bound=False)
+    fleet's bound replaces; with ``searches_only``, ``best`` weighs only
+    the leapfrog and meet-anywhere searches (a mission for the team's
+    UAVs to share: ``ugv-only`` has no flights to share, and the squad
+    already flies the paper's)."""
+    return _single(
+        scenario,
+        method,
+        uav,
+        ugv,
+        options,
+        bound=False,
+        searches_only=searches_only,
+    )
 
 
 def _fleet(scenario, fleet, method, options) -> FleetPlan:
@@ -198,18 +220,23 @@ class _Candidates(list):
             self.progress(p.method, p.mission_time)
 
 
-def _best(ground, uav, ugv, options, budget, progress=None) -> Plan:
+def _best(
+    ground, uav, ugv, options, budget, progress=None, searches_only=False
+) -> Plan:
     """The shortest of ugv-only, paper-cp, leapfrog and the meet-anywhere
-    search (ties: energy)."""
+    search (ties: energy); of the last two only if ``searches_only``."""
     candidates = _Candidates(progress)
-    # Off-road points: the UGV alone cannot serve this scenario.
-    with contextlib.suppress(InfeasibleError):
-        candidates.append(ugv_only(ground, uav, ugv, options, budget))
-    try:
-        candidates.append(paper(ground, uav, ugv, options, budget, "paper-cp"))
-    except InfeasibleError:
-        if not candidates:
-            raise
+    if not searches_only:
+        # Off-road points: the UGV alone cannot serve this scenario.
+        with contextlib.suppress(InfeasibleError):
+            candidates.append(ugv_only(ground, uav, ugv, options, budget))
+        try:
+            candidates.append(
+                paper(ground, uav, ugv, options, budget, "paper-cp")
+            )
+        except InfeasibleError:
+            if not candidates:
+                raise
     frog = leapfrog(
         ground,
         uav,

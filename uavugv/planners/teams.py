@@ -13,9 +13,15 @@ UAVs as a team.
 2. **Each team's mission.** A team of one UAV is planned as today
    (``plan_one``, the one-UAV methods). A team of several UAVs flies the
    paper's mission as a squad (:func:`~uavugv.planners.squad.paper_squad`);
-   with ``best`` the team keeps the shorter of the squad's mission and the
-   best one-UAV mission with the other UAVs left at home. The squad's
-   paper mission is the one the one-UAV ``best`` already planned
+   with ``best`` the team keeps the shortest of the squad's mission, the
+   best one-UAV mission with the other UAVs left at home, that mission
+   flown by all the UAVs (:mod:`~uavugv.planners.pairs`: together, in
+   turn, in blocks), with ``c >= 2`` chargers the same ways of flying the
+   one-UAV ``best`` mission of a UAV that charges ``min(k, c)`` times as
+   fast (its recharges stand for a block's side-by-side charges), and the
+   lead UAV's mission on the far points with the others flying round
+   trips out of the depot. The squad's paper mission is the one the
+   one-UAV ``best`` already planned
    (:func:`~uavugv.planners.paper.shared_paper_plans`), not planned again.
 3. **The fleet plan.** The teams' timelines under the fleet's ids; a UAV
    or UGV no team uses stays at the depot. ``best`` is never slower than
@@ -318,7 +324,8 @@ def _plan_team(
         )
     if several and method == "best" and _left(deadline) > 0:
         ceiling = min(o[1].mission_time for o in options)
-        helped = _helped(sub, fleet, team, lead, plan_one, plan_args, ids)
+        within = _within(plan_args, _left(deadline))
+        helped = _helped(sub, fleet, team, lead, plan_one, within, ids)
         options += [h for h in helped if h[1].mission_time < ceiling]
     return min(options, key=lambda o: o[1].mission_time)
 
@@ -457,7 +464,7 @@ def _shared(one: Plan, fleet, team: Team, ids, tag: str = "best") -> list:
 
 
 def _fast_charged(sub, fleet, team, lead, plan_one, plan_args, ids, left):
-    """The one-UAV ``best`` plan of a UAV that charges ``min(k, c)``
+    """The one-UAV plan (leapfrog or meet-anywhere) of a UAV that charges ``min(k, c)``
     times as fast (``k`` UAVs, ``c`` chargers), shared by the team: its
     recharges stand for the side-by-side charges of a block of flights
     (:func:`~uavugv.planners.pairs.fly_in_blocks`), so the UGV's route
@@ -471,15 +478,26 @@ def _fast_charged(sub, fleet, team, lead, plan_one, plan_args, ids, left):
             recharge, power=recharge.power * times, time=recharge.time / times
         )
     )
-    options = plan_args["options"]
-    args = {
-        **plan_args,
-        "options": options.with_overrides(
-            time_limit=max(0.01, min(options.time_limit, left))
-        ),
-    }
-    one = plan_one(sub, "best", uav=faster, ugv=fleet.ugvs[team.ugv], **args)
+    try:
+        one = plan_one(
+            sub,
+            "best",
+            uav=faster,
+            ugv=fleet.ugvs[team.ugv],
+            **_within(plan_args, left),
+            searches_only=True,
+        )
+    except InfeasibleError:
+        return []  # neither search found a mission to share
     return _shared(one, fleet, team, ids, tag="fast-charged")
+
+
+def _within(plan_args: dict, left: float) -> dict:
+    """``plan_args`` with the time limit capped at the ``left`` seconds
+    of the fleet's budget."""
+    options = plan_args["options"]
+    limit = max(0.01, min(options.time_limit, left))
+    return {**plan_args, "options": options.with_overrides(time_limit=limit)}
 
 
 def _from_one(one: Plan, fleet, team: Team, lead, ids, how: str):
