@@ -12,8 +12,13 @@ from uavugv.experiments.suites import make_scenario
 from uavugv.model.geometry import SAME_PLACE, distance_matrix
 from uavugv.model.ground import Ground
 from uavugv.planners.exhaustive import exhaustive
-from uavugv.solvers.bounds import _least_covering_time, mission_lower_bound
+from uavugv.solvers.bounds import (
+    _least_covering_time,
+    fleet_lower_bound,
+    mission_lower_bound,
+)
 from uavugv.solvers.standing import (
+    Crew,
     contracted_tour_bound,
     standing_bound,
     standing_time,
@@ -119,3 +124,67 @@ def test_covering_time_of_a_uav_slower_than_riding():
     reach = slow.speed * slow.usable_energy / (311.0 * share)
     flying_only = (length - reach) / (ugvs[0].speed + slow.speed / share)
     assert t < flying_only
+
+
+def test_the_fleet_program_with_one_of_each_is_the_one_pair_program():
+    """Crew(1, 1, 1, 1) gives the one-pair program's answer exactly (the
+    plans' recorded bounds rest on it)."""
+    s = make_scenario("free", "medium", 1)
+    one = standing_bound(s, UAV(), UGV(), 311.0)
+    assert standing_bound(s, UAV(), UGV(), 311.0, fleet=Crew()) == one
+
+
+def test_the_fleet_standing_bound_falls_with_more_uavs_and_chargers():
+    """Every fleet plan of fewer vehicles is one of more (those at home),
+    so the bound can only fall as UAVs, UGVs or chargers are added; with
+    two chargers it counts the UGV's standing half."""
+    s = make_scenario("free", "medium", 1)
+    uav, ugv = UAV(), UGV()
+
+    def standing(k, m, c):
+        bound = fleet_lower_bound(s, (uav,) * k, (ugv,) * m, chargers=c)
+        return bound.standing
+
+    one = standing(1, 1, 1)
+    assert one == mission_lower_bound(s, uav, ugv).standing
+    assert one >= standing(2, 1, 1) >= standing(2, 1, 2) > 0
+    assert standing(2, 1, 1) >= standing(4, 1, 1) >= standing(4, 2, 1) > 0
+    assert standing(2, 1, 2) >= standing(4, 1, 2) > 0
+
+
+@pytest.mark.parametrize(
+    ("uavs", "chargers", "seed"), [(2, 1, 0), (2, 2, 1), (3, 2, 2), (4, 1, 3)]
+)
+def test_the_fleet_bound_is_below_every_fleet_plan(uavs, chargers, seed):
+    """On small scenarios the fleet bound, standing part included, stays
+    below the verified plans of the fleet (and of the UAVs it may leave
+    at home: the one-pair exhaustive optimum)."""
+    import uavugv
+
+    s = free_scenario(2.0, 5 + seed, seed=seed)
+    uav, ugv = UAV(), UGV()
+    p = uavugv.plan(
+        s, "best", uavs=uavs, chargers=chargers, time_limit=30,
+        rendezvous_max_evals=2000,
+    )  # fmt: skip
+    assert uavugv.verify(p).ok, str(uavugv.verify(p))
+    bound = fleet_lower_bound(
+        s, (uav,) * uavs, (ugv,), chargers=chargers, carry=uavs
+    )
+    assert 0 < bound.standing <= bound.bound <= p.mission_time
+    assert bound.bound == pytest.approx(p.info.lower_bound.bound)
+    if s.n_points <= 6:
+        exact = exhaustive(Ground.of(s), uav, ugv)
+        assert bound.bound <= exact.mission_time
+
+
+def test_different_uavs_are_bounded_by_the_fleet_best():
+    """A fleet of a fast UAV and a big one is bounded by one with the best
+    of each, never above the bound of either UAV's fleet of two alike."""
+    s = make_scenario("free", "medium", 1)
+    fast = UAV(speed=14.0)
+    big = UAV(capacity=400_000.0)
+    mixed = fleet_lower_bound(s, (fast, big), (UGV(),), chargers=1)
+    for alike in (fast, big):
+        same = fleet_lower_bound(s, (alike, alike), (UGV(),), chargers=1)
+        assert 0 < mixed.standing <= same.standing

@@ -164,7 +164,13 @@ def _current_bound(p) -> float:
     file records may come from an older release (a resumed run reads plans
     written before)."""
     if hasattr(p, "fleet"):
-        return fleet_lower_bound(p.scenario, p.fleet.uavs, p.fleet.ugvs).bound
+        return fleet_lower_bound(
+            p.scenario,
+            p.fleet.uavs,
+            p.fleet.ugvs,
+            chargers=max(p.fleet.chargers),
+            carry=max(p.fleet.carry),
+        ).bound
     return mission_lower_bound(p.scenario, p.uav, p.ugv).bound
 
 

@@ -193,7 +193,13 @@ def _team_plan(
 def _fleet(scenario, fleet, method, options) -> FleetPlan:
     """A fleet mission: teams, each planned as one UAV and one UGV."""
     whole = Budget(options.time_limit)
-    bound = fleet_lower_bound(scenario, fleet.uavs, fleet.ugvs)
+    bound = fleet_lower_bound(
+        scenario,
+        fleet.uavs,
+        fleet.ugvs,
+        chargers=max(fleet.chargers),
+        carry=max(fleet.carry),
+    )
     planning = time.perf_counter()
     within = options.with_overrides(time_limit=whole.cap(options.time_limit))
     result = plan_fleet(scenario, fleet, method, _team_plan, options=within)

@@ -69,10 +69,10 @@ from ..model.geometry import distance_matrix
 from ..model.ground import Ground
 from ..model.info import LowerBound
 from ..model.scenario import Scenario
-from ..model.vehicles import UAV, UGV
+from ..model.vehicles import UAV, UGV, RechargeModel
 from .held_karp import ascent_steps, held_karp_ascent
 from .reach import reach_time
-from .standing import standing_bound
+from .standing import Crew, standing_bound
 
 
 def held_karp_bound(xy: np.ndarray, iterations: int = 150) -> float:
@@ -143,6 +143,8 @@ def fleet_lower_bound(
     ugvs,
     standing: bool = True,
     reach: bool = True,
+    chargers: int | None = None,
+    carry: int | None = None,
 ) -> LowerBound:
     """The bounds of :func:`mission_lower_bound` for ``k`` UAVs and ``m``
     UGVs, each valid for every feasible fleet plan.
@@ -156,10 +158,12 @@ def fleet_lower_bound(
     through every point, so the sum of what each can cover in ``T`` (the
     UGVs ``v_g T``, each UAV ``v_u (T + F_u / rho_u) / (1 + P_u / rho_u)``)
     is at least Held and Karp's bound ``B``; solved for ``T``.
-    **Standing** (one UAV and one UGV only, and only if ``standing``: it
-    solves a few small programs, which the fleet planner's division of the
-    points, scoring many candidate teams, does without): the standing
-    bound; 0 otherwise.
+    **Standing** (only if ``standing``: it solves a few small programs,
+    which the fleet planner's division of the points, scoring many
+    candidate teams, does without): the standing bound for the fleet
+    (:mod:`uavugv.solvers.standing`, "Fleets"), with at most ``chargers``
+    UAVs charging and ``carry`` riding on one UGV at once (default: every
+    UAV); 0 otherwise.
     **Reach** (only if ``reach``: it searches the road from every point):
     the reach bound (:mod:`uavugv.solvers.reach`), for any fleet; 0
     otherwise.
@@ -186,8 +190,10 @@ def fleet_lower_bound(
     rho = max(_rate(u) for u in uavs)
     work = flight + max(0.0, (per_metre * flight * v_air - most) / rho)
     stand = 0.0
-    if standing and k == 1 and len(ugvs) == 1:
-        stand = standing_bound(scenario, uavs[0], ugvs[0], _rate(uavs[0]))
+    if standing:
+        crew = Crew(k, len(ugvs), chargers or k, carry or k)
+        uav, ugv = _best_of(uavs), _best_of(ugvs)
+        stand = standing_bound(scenario, uav, ugv, rho, fleet=crew)
     drive = reach_time(scenario, uavs, ugvs) if reach else 0.0
     return LowerBound(
         farthest,
@@ -196,6 +202,28 @@ def fleet_lower_bound(
         max(farthest, work, tour, stand, drive),
         stand,
         drive,
+    )
+
+
+def _best_of(vehicles):
+    """The vehicle itself if they are all alike, else one with the
+    fleet's best of each (UAVs: fastest speed, least energy per metre,
+    most usable energy, fastest recharge; UGVs: fastest speed), which
+    bounds each of them (:mod:`uavugv.solvers.standing`, "Fleets")."""
+    first = vehicles[0]
+    if all(v == first for v in vehicles):
+        return first
+    speed = max(v.speed for v in vehicles)
+    if isinstance(first, UGV):
+        return first.replace(speed=speed)
+    per_metre = min(v.power / v.speed for v in vehicles)
+    energy = max(v.usable_energy for v in vehicles)
+    rate = max(_rate(v) for v in vehicles)
+    return UAV(
+        speed=speed,
+        capacity=energy,
+        recharge=RechargeModel("rate", power=rate),
+        power_coefficients=(per_metre * speed,),
     )
 
 

@@ -67,12 +67,33 @@ ridden. The bound is
 the best over a few radii ``s`` (:data:`RADII`, fractions of the coverage
 radius ``R / 2``), each valid.
 
+**Fleets.** With ``k`` UAVs and ``m`` UGVs, at most ``c`` UAVs charging
+and ``a`` riding on one UGV at once, write each quantity above per
+vehicle and sum: every UGV's drive and standing fit in ``T``, so ``g /
+v_g + st <= m T`` (``g``, ``st`` the UGVs' sums); every UAV's flight,
+rides and recharges fit in ``T``, so their sums fit in ``k T``. A UAV
+charges on a UGV only while that UGV stands and at most ``min(c, k)`` at
+once, so ``t_g <= min(c, k) st``; at most ``min(a, k)`` ride at once, so
+``r_out <= min(a, k) g_out`` and ``r_in <= min(a, k) g_in``. Every
+vehicle's closed walk (a UAV's flights, rides and stays are one) passes
+through the depot, so their union is connected and its degrees even: the
+far tour is still ``H <= g_out + f_out + r_out``, now sums. The
+crossings hold for the sums (``n`` counts every UAV's excursions), and a
+UGV that leaves still puts ``2 s`` in ``g_in``. The energy bounds sum to
+``P f / v_a <= n F + rho t_g`` and ``P f / v_a <= k F + rho (t_d +
+t_g)``. Different UAVs are bounded by the fleet's best: its fastest
+speed, least energy per metre, most usable energy and fastest recharge;
+different UGVs by the fastest. With one UAV and one UGV this is the
+program above, coefficient for coefficient.
+
 OR-Tools' GLOP solves the programs (each is tiny); the answer is lowered
 by a millionth for the solver's tolerances, and a program it does not
 solve to optimality gives no bound (0).
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 from ortools.linear_solver import pywraplp
@@ -115,24 +136,55 @@ def standing_time(
     ugv: UGV,
     rate: float,
     time_limit: float = 5.0,
+    fleet: Crew | None = None,
 ) -> float:
     """The least mission time of the linear program of the module docstring
     for a far tour bound ``far_tour`` (m) around a disk of ``radius`` (m),
-    s; ``rate`` is the UAV's fastest recharge, W."""
+    s; ``rate`` is the UAV's fastest recharge, W; ``fleet`` the numbers of
+    a fleet's vehicles (default: one UAV and one UGV)."""
     if far_tour <= 0:
         return 0.0
+    crew = fleet or Crew()
     # Which vehicles leave the disk (UAV, UGV): with a far tour to cover,
     # one of them does.
     cases = ((True, True), (True, False), (False, True))
     answers = [
-        _least_time(far_tour, radius, uav, ugv, rate, *leave, time_limit)
+        _least_time(
+            far_tour, radius, uav, ugv, rate, *leave, time_limit, crew
+        )
         for leave in cases
     ]
     return max(0.0, min(answers)) * (1 - TOLERANCE)
 
 
+@dataclass(frozen=True)
+class Crew:
+    """How many vehicles a fleet has (module docstring, "Fleets").
+
+    Attributes
+    ----------
+    uavs, ugvs
+        ``k`` and ``m``.
+    chargers, carry
+        The most UAVs one UGV charges, and carries, at once.
+    """
+
+    uavs: int = 1
+    ugvs: int = 1
+    chargers: int = 1
+    carry: int = 1
+
+
 def _least_time(
-    far_tour, radius, uav, ugv, rate, uav_leaves, ugv_leaves, time_limit
+    far_tour,
+    radius,
+    uav,
+    ugv,
+    rate,
+    uav_leaves,
+    ugv_leaves,
+    time_limit,
+    crew: Crew,
 ) -> float:
     solver = pywraplp.Solver.CreateSolver("GLOP")
     solver.SetTimeLimit(int(time_limit * 1000))
@@ -149,12 +201,17 @@ def _least_time(
     r_out = var("r_out", outside if ugv_leaves else 0.0)
     n = var("n", outside, 1.0 if uav_leaves else 0.0)
     va, vg, power, energy = uav.speed, ugv.speed, uav.power, uav.usable_energy
+    k, m = crew.uavs, crew.ugvs
+    charging = min(crew.chargers, k)
+    riding = min(crew.carry, k)
     flight = (f_in + f_out) * (1 / va)
-    solver.Add((g_in + g_out) * (1 / vg) + st <= T)
-    solver.Add(tg <= st)
-    solver.Add(flight + (r_in + r_out) * (1 / vg) + tg + td <= T)
-    solver.Add(g_out >= r_out)
-    solver.Add(g_in >= r_in)
+    # With one UAV and one UGV every factor below is 1 (the program of
+    # the module docstring, the same coefficients).
+    solver.Add((g_in + g_out) * (1 / vg) + st <= T * m)
+    solver.Add(tg <= st * charging)
+    solver.Add(flight + (r_in + r_out) * (1 / vg) + tg + td <= T * k)
+    solver.Add(g_out * riding >= r_out)
+    solver.Add(g_in * riding >= r_in)
     # "At the depot" is within SAME_PLACE of it: each crossing of the disk
     # is counted from that far out.
     crossing = 2 * max(0.0, radius - SAME_PLACE)
@@ -162,7 +219,7 @@ def _least_time(
         solver.Add(g_in >= crossing)
     solver.Add(f_in + r_in >= crossing * n)
     solver.Add(flight * power <= n * energy + rate * tg)
-    solver.Add(flight * power <= energy + rate * (td + tg))
+    solver.Add(flight * power <= energy * k + rate * (td + tg))
     solver.Add(g_out + f_out + r_out >= far_tour)
     solver.Minimize(T)
     if solver.Solve() != pywraplp.Solver.OPTIMAL:
@@ -171,15 +228,22 @@ def _least_time(
 
 
 def standing_bound(
-    scenario: Scenario, uav: UAV, ugv: UGV, rate: float
+    scenario: Scenario,
+    uav: UAV,
+    ugv: UGV,
+    rate: float,
+    fleet: Crew | None = None,
 ) -> float:
     """The standing bound (module docstring), s: the best over
-    :data:`RADII`; 0 for a scenario without points."""
+    :data:`RADII`; 0 for a scenario without points. ``fleet``: the numbers
+    of a fleet's vehicles, ``uav`` and ``ugv`` then its best ("Fleets")."""
     if scenario.n_points == 0:
         return 0.0
     best = 0.0
     for fraction in RADII:
         radius = fraction * uav.coverage_radius
         far = contracted_tour_bound(scenario, radius)
-        best = max(best, standing_time(far, radius, uav, ugv, rate))
+        best = max(
+            best, standing_time(far, radius, uav, ugv, rate, fleet=fleet)
+        )
     return best
