@@ -145,7 +145,9 @@ def plan_fleet(
         A method of :data:`uavugv.planners.api.METHODS`.
     plan_one
         The one-UAV planner, called as ``plan_one(sub_scenario, method,
-        uav=..., ugv=..., **plan_args)``.
+        uav=..., ugv=..., **plan_args)``, and for a mission to share as
+        ``plan_one(..., searches_only=True)`` (``best`` weighing only its
+        leapfrog and meet-anywhere searches).
     """
     # The squad asks for the paper mission the one-UAV best already made.
     with shared_paper_plans():
@@ -464,8 +466,9 @@ def _shared(one: Plan, fleet, team: Team, ids, tag: str = "best") -> list:
 
 
 def _fast_charged(sub, fleet, team, lead, plan_one, plan_args, ids, left):
-    """The one-UAV plan (leapfrog or meet-anywhere) of a UAV that charges ``min(k, c)``
-    times as fast (``k`` UAVs, ``c`` chargers), shared by the team: its
+    """The one-UAV plan (leapfrog or meet-anywhere) of a UAV that charges
+    ``min(k, c)`` times as fast (``k`` UAVs, ``c`` chargers), shared by
+    the team: its
     recharges stand for the side-by-side charges of a block of flights
     (:func:`~uavugv.planners.pairs.fly_in_blocks`), so the UGV's route
     and the flights are made for the team's charging, not one UAV's.

@@ -149,9 +149,7 @@ def standing_time(
     # one of them does.
     cases = ((True, True), (True, False), (False, True))
     answers = [
-        _least_time(
-            far_tour, radius, uav, ugv, rate, *leave, time_limit, crew
-        )
+        _least_time(far_tour, radius, uav, ugv, rate, *leave, time_limit, crew)
         for leave in cases
     ]
     return max(0.0, min(answers)) * (1 - TOLERANCE)
