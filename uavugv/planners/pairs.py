@@ -406,18 +406,26 @@ def _top_up(r: Replay, riders, free: list[float], leave: float) -> None:
             free[j] = r.charge(t, start, energy)
 
 
-def _share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot):
-    """Anchor the one-UAV mission's flights to the UGV's stands and
-    replay it with ``who_flies(stands, drives, flights)`` as ``assign``
-    (``None`` if a flight is not anchored)."""
+def _anchored(uav_legs, ugv_legs):
+    """The UGV's stands and drives and the one-UAV mission's flights
+    anchored to them, or ``None`` if a flight is not anchored."""
     stands, drives = route_of(ugv_legs)
     last = stands[-1]
     # The UAV may land at the route's end after the UGV has arrived.
     stands[-1] = Stand(last.at, last.arrival, float("inf"), last.visits)
     flights = flights_of(uav_legs, stands)
     stands[-1] = last
-    if flights is None:
+    return None if flights is None else (stands, drives, flights)
+
+
+def _share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot):
+    """Anchor the one-UAV mission's flights to the UGV's stands and
+    replay it with ``who_flies(stands, drives, flights)`` as ``assign``
+    (``None`` if a flight is not anchored)."""
+    anchored = _anchored(uav_legs, ugv_legs)
+    if anchored is None:
         return None
+    stands, drives, flights = anchored
     assign = who_flies(stands, drives, flights)
     return replay(
         stands, drives, flights, assign, uavs, chargers, ugv_id, depot
@@ -538,14 +546,10 @@ def fly_in_blocks(
     """
     k = len(uavs)
     size = max(1, min(k, chargers) if block is None else min(block, k))
-    stands, drives = route_of(ugv_legs)
-    last = stands[-1]
-    # The UAV may land at the route's end after the UGV has arrived.
-    stands[-1] = Stand(last.at, last.arrival, float("inf"), last.visits)
-    flights = flights_of(uav_legs, stands)
-    stands[-1] = last
-    if flights is None:
+    anchored = _anchored(uav_legs, ugv_legs)
+    if anchored is None:
         return None
+    stands, drives, flights = anchored
     placed: list[tuple[Flight, Sortie]] = []
     for j in range(0, len(flights), size):
         group = flights[j : j + size]
