@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from uavugv import RoadNetwork, Scenario, verify
+from uavugv import Fleet, FleetPlan, RoadNetwork, Scenario, verify
 
 #: The paper authors' own scenarios: where UAVUGV_PEER_SCENARIOS points
 #: (.ci/run sets it where they are). Tests that read them skip when it is
@@ -85,3 +85,22 @@ def line_road() -> Scenario:
         [[3000, 0], [4500, 2500], [6000, 0], [7500, -2000], [12000, 0]]
     )
     return Scenario((0.0, 0.0), points, RoadNetwork(nodes, edges))
+
+
+def shared_fleet_plan(one, share, k, chargers):
+    """The one-UAV plan ``one`` flown by ``k`` copies of its UAV on a UGV
+    with ``chargers`` chargers, the way ``share`` (a function of
+    :mod:`uavugv.planners.pairs` or :mod:`uavugv.planners.blocks`), as a
+    fleet plan; ``None`` where that way does not fit."""
+    uavs = [one.uav] * k
+    depot = tuple(map(float, one.scenario.depot))
+    out = share(
+        one.scenario.points, depot, one.uav_legs, one.ugv_legs, uavs,
+        chargers, "ugv1",
+    )  # fmt: skip
+    if out is None:
+        return None
+    fleet = Fleet.of(uavs=k, chargers=chargers, uav=one.uav, ugv=one.ugv)
+    legs = {f"uav{i + 1}": own for i, own in enumerate(out[0])}
+    legs["ugv1"] = out[1]
+    return FleetPlan(one.scenario, fleet, legs, "best", one.info)

@@ -8,16 +8,13 @@ import itertools
 
 import numpy as np
 import pytest
+from helpers import shared_fleet_plan
 
 import uavugv
-from uavugv import UAV, Fleet, FleetPlan
+from uavugv import UAV
 from uavugv.model.geometry import polyline_length
-from uavugv.planners.pairs import (
-    cut_flight,
-    fly_in_blocks,
-    fly_in_turn,
-    fly_together,
-)
+from uavugv.planners.blocks import fly_in_blocks, fly_in_turn
+from uavugv.planners.pairs import cut_flight, fly_together
 
 SHARES = {
     "together": fly_together,
@@ -95,26 +92,11 @@ def one(request):
     )
 
 
-def _fleet_plan(one, share, k, chargers):
-    uavs = [one.uav] * k
-    depot = tuple(map(float, one.scenario.depot))
-    out = share(
-        one.scenario.points, depot, one.uav_legs, one.ugv_legs, uavs,
-        chargers, "ugv1",
-    )  # fmt: skip
-    if out is None:
-        return None
-    fleet = Fleet.of(uavs=k, chargers=chargers, uav=one.uav, ugv=one.ugv)
-    legs = {f"uav{i + 1}": own for i, own in enumerate(out[0])}
-    legs["ugv1"] = out[1]
-    return FleetPlan(one.scenario, fleet, legs, "best", one.info)
-
-
 @pytest.mark.parametrize("how", ["together", "blocks"])
 def test_one_uav_replayed_is_the_same_mission(one, how):
     """With one UAV, the replay is the one-UAV mission again: valid, and
     no longer (charging only what each flight needs loses nothing)."""
-    shared = _fleet_plan(one, SHARES[how], 1, 1)
+    shared = shared_fleet_plan(one, SHARES[how], 1, 1)
     assert shared is not None
     assert uavugv.verify(shared).ok, str(uavugv.verify(shared))
     assert shared.mission_time <= one.mission_time + 1e-6
@@ -123,7 +105,7 @@ def test_one_uav_replayed_is_the_same_mission(one, how):
 @pytest.mark.parametrize("how", sorted(SHARES))
 @pytest.mark.parametrize("k, chargers", [(2, 1), (2, 2), (3, 2), (4, 1)])
 def test_shared_missions_verify_and_visit_every_point(one, how, k, chargers):
-    shared = _fleet_plan(one, SHARES[how], k, chargers)
+    shared = shared_fleet_plan(one, SHARES[how], k, chargers)
     if shared is None:
         pytest.skip("this mission's flights cannot be shared this way")
     report = uavugv.verify(shared)
@@ -141,60 +123,8 @@ def test_best_for_two_uavs_is_at_least_as_fast_as_their_shared_mission():
     scenario = uavugv.free_scenario("small", 20, seed=5)
     budget = {"time_limit": 60, "rendezvous_max_evals": 3000}
     single = uavugv.plan(scenario, "best", **budget)
-    together = _fleet_plan(single, fly_together, 2, 2)
+    together = shared_fleet_plan(single, fly_together, 2, 2)
     pair = uavugv.plan(scenario, "best", uavs=2, chargers=2, **budget)
     assert uavugv.verify(pair).ok, str(uavugv.verify(pair))
     assert together.mission_time < single.mission_time - 1.0
     assert pair.mission_time <= together.mission_time + 1e-6
-
-
-def test_blocks_share_the_flights_and_the_standing():
-    """In blocks of two on two chargers, every other flight is the second
-    UAV's, and on a mission planned for a UAV that charges twice as fast
-    the UGV stands less than in the one UAV's own mission: the two charge
-    side by side."""
-    scenario = uavugv.free_scenario("small", 20, seed=5)
-    budget = {"time_limit": 60, "rendezvous_max_evals": 3000}
-    fast = UAV().replace(recharge=uavugv.RechargeModel(power=2 * 311.0))
-    planned = uavugv.plan(scenario, "best", uav=fast, **budget)
-    one = uavugv.plan(scenario, "best", **budget)
-    shared = _fleet_plan(planned.replace(uav=UAV()), fly_in_blocks, 2, 2)
-    assert shared is not None
-    report = uavugv.verify(shared)
-    assert report.ok, str(report)
-    flights = {
-        v: sum(g.mode.value == "fly" for g in shared.legs[v])
-        for v in ("uav1", "uav2")
-    }
-    assert flights["uav1"] - flights["uav2"] in (0, 1)
-    assert planned.metrics.flights == sum(flights.values())
-    assert shared.metrics.ugv_wait_time < one.metrics.ugv_wait_time
-
-
-def test_best_for_two_uavs_and_two_chargers_weighs_the_fast_charged_mission():
-    """`best` for 2 UAVs on 2 chargers is no slower than the one-UAV
-    mission of a UAV charging twice as fast (leapfrog and meet-anywhere
-    only, as the team planner makes it) flown in blocks by the two real
-    UAVs; that flown mission verifies (a time limit that does not bind:
-    the same budgets, the same plans)."""
-    from uavugv.planners.api import _team_plan
-    from uavugv.planners.options import PlannerOptions
-
-    scenario = uavugv.free_scenario("small", 20, seed=5)
-    budget = {"time_limit": 60, "rendezvous_max_evals": 3000}
-    fast = UAV().replace(recharge=uavugv.RechargeModel(power=2 * 311.0))
-    options = PlannerOptions().with_overrides(**budget)
-    virtual = _team_plan(
-        scenario, "best", uav=fast, ugv=uavugv.UGV(), options=options,
-        searches_only=True,
-    )  # fmt: skip
-    assert {c.method for c in virtual.info.candidates} <= {
-        "leapfrog",
-        "rendezvous",
-    }
-    blocks = _fleet_plan(virtual.replace(uav=UAV()), fly_in_blocks, 2, 2)
-    assert blocks is not None
-    assert uavugv.verify(blocks).ok, str(uavugv.verify(blocks))
-    pair = uavugv.plan(scenario, "best", uavs=2, chargers=2, **budget)
-    assert uavugv.verify(pair).ok, str(uavugv.verify(pair))
-    assert pair.mission_time <= blocks.mission_time + 1e-6

@@ -14,14 +14,15 @@ charge is done and every UAV landing there is on board.
   runs (:func:`cut_flight`), all launched and landing together; each run
   is no longer than the flight (triangle inequality), and with ``c``
   chargers ``c`` of them charge side by side.
-- :func:`fly_in_turn`: flight ``n`` by UAV ``n mod k``, landing where that
-  UAV is next needed, so each UAV has ``k`` UGV moves per flight and the
-  UGV stands for one UAV's charge at a time.
-- :func:`fly_in_blocks`: the flights in blocks of ``b`` consecutive ones,
-  a UAV each, all launched where the block's first flight is and landing
-  where its last lands, so that they fly side by side and charge side by
-  side on ``b`` chargers; the mission to share is one planned for a UAV
-  that charges ``b`` times as fast.
+- in turn (:func:`~uavugv.planners.blocks.fly_in_turn`): flight ``n``
+  by UAV ``n mod k``, landing where that UAV is next needed, so each UAV
+  has ``k`` UGV moves per flight and the UGV stands for one UAV's charge
+  at a time.
+- in blocks (:func:`~uavugv.planners.blocks.fly_in_blocks`): the flights
+  in blocks of ``b`` consecutive ones, a UAV each, all launched where the
+  block's first flight is and landing where its last lands, so that they
+  fly side by side and charge side by side on ``b`` chargers; the mission
+  to share is one planned for a UAV that charges ``b`` times as fast.
 
 All are candidates of ``best`` for fleets; the planner keeps one only
 where it is faster than the one-UAV plan.
@@ -406,7 +407,7 @@ def _top_up(r: Replay, riders, free: list[float], leave: float) -> None:
             free[j] = r.charge(t, start, energy)
 
 
-def _anchored(uav_legs, ugv_legs):
+def anchored(uav_legs, ugv_legs):
     """The UGV's stands and drives and the one-UAV mission's flights
     anchored to them, or ``None`` if a flight is not anchored."""
     stands, drives = route_of(ugv_legs)
@@ -418,14 +419,14 @@ def _anchored(uav_legs, ugv_legs):
     return None if flights is None else (stands, drives, flights)
 
 
-def _share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot):
+def share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot):
     """Anchor the one-UAV mission's flights to the UGV's stands and
     replay it with ``who_flies(stands, drives, flights)`` as ``assign``
     (``None`` if a flight is not anchored)."""
-    anchored = _anchored(uav_legs, ugv_legs)
-    if anchored is None:
+    anchored_ = anchored(uav_legs, ugv_legs)
+    if anchored_ is None:
         return None
-    stands, drives, flights = anchored
+    stands, drives, flights = anchored_
     assign = who_flies(stands, drives, flights)
     return replay(
         stands, drives, flights, assign, uavs, chargers, ugv_id, depot
@@ -456,7 +457,7 @@ def fly_together(
     def who_flies(stands, drives, flights) -> Assign:
         return lambda f, _n, r: _cut(points, uavs, stands, drives, f, r)
 
-    return _share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot)
+    return share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot)
 
 
 def _cut(points, uavs, stands, drives, f: Flight, r: Replay):
@@ -473,120 +474,3 @@ def _cut(points, uavs, stands, drives, f: Flight, r: Replay):
         for i, (a, b) in enumerate(runs)
         if a < b
     ]
-
-
-def fly_in_turn(
-    points: np.ndarray,
-    depot: Point,
-    uav_legs,
-    ugv_legs,
-    uavs: list[UAV],
-    chargers: int,
-    ugv_id: str,
-) -> tuple[list[tuple[Leg, ...]], tuple[Leg, ...]] | None:
-    """The flights of a one-UAV mission flown by ``uavs`` in turn: flight
-    ``n`` by UAV ``n mod k``, which lands, not where the one UAV landed,
-    but where it is next needed (where flight ``n + k`` is launched) if
-    its battery reaches that far, else as far along the UGV's route as it
-    does. Each UAV then has ``k`` of the UGV's moves for each flight: the
-    mission to share is one planned for a UAV ``k`` times as fast.
-    """
-
-    def who_flies(stands, drives, flights) -> Assign:
-        return lambda f, n, r: _next_uav(points, uavs, stands, flights, f, n)
-
-    return _share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot)
-
-
-def _next_uav(points, uavs, stands, flights, f: Flight, n: int):
-    """The sortie of flight ``n`` flown in turn, by UAV ``n mod k``."""
-    k = len(uavs)
-    u = uavs[n % k]
-    here = stands[f.launch].at
-    coords = [tuple(map(float, p)) for p in points[list(f.visits)]]
-    nxt = flights[n + k].launch if n + k < len(flights) else f.land
-    for land in range(max(nxt, f.land), f.land - 1, -1):
-        path = (here, *coords, stands[land].at)
-        energy = u.power * polyline_length(path) / u.speed
-        if energy <= u.usable_energy * (1 - 1e-9):
-            return [Sortie(n % k, land, f.visits, path)]
-    return None
-
-
-def fly_in_blocks(
-    points: np.ndarray,
-    depot: Point,
-    uav_legs,
-    ugv_legs,
-    uavs: list[UAV],
-    chargers: int,
-    ugv_id: str,
-    block: int | None = None,
-) -> tuple[list[tuple[Leg, ...]], tuple[Leg, ...]] | None:
-    """The flights of a one-UAV mission flown in blocks: ``block``
-    consecutive flights (default ``min(k, chargers)``) at once, flight
-    ``i`` of block ``j`` by UAV ``(j * block + i) mod k``.
-
-    Each flight of a block is launched where the block's first one was
-    and lands where its last one did, if its UAV's battery reaches that
-    far; else it keeps its own launch, or its own landing place, or both
-    (in that order). The UAVs of a block then fly side by side while the
-    UGV drives the block's moves without standing between them, and land
-    together, to charge side by side: with ``block`` chargers a block
-    costs the UGV about one flight's charge where the one-UAV mission
-    stood for ``block``, which is the mission of a UAV that charges
-    ``block`` times as fast.
-
-    Returns
-    -------
-    tuple or None
-        Each UAV's legs and the UGV's legs; ``None`` where the mission's
-        flights are not anchored to the UGV's stands, a flight does not
-        fit its UAV's battery or a UAV is wanted while still in the air.
-    """
-    k = len(uavs)
-    size = max(1, min(k, chargers) if block is None else min(block, k))
-    anchored = _anchored(uav_legs, ugv_legs)
-    if anchored is None:
-        return None
-    stands, drives, flights = anchored
-    placed: list[tuple[Flight, Sortie]] = []
-    for j in range(0, len(flights), size):
-        group = flights[j : j + size]
-        first, final = group[0].launch, group[-1].land
-        for i, f in enumerate(group):
-            who = (j + i) % k
-            u = uavs[who]
-            coords = [tuple(map(float, p)) for p in points[list(f.visits)]]
-            for launch, land in (
-                (first, final),
-                (f.launch, final),
-                (first, f.land),
-                (f.launch, f.land),
-            ):
-                path = (stands[launch].at, *coords, stands[land].at)
-                energy = u.power * polyline_length(path) / u.speed
-                if energy <= u.usable_energy * (1 - 1e-9):
-                    placed.append(
-                        (
-                            Flight(launch, land, f.visits),
-                            Sortie(who, land, f.visits, path),
-                        )
-                    )
-                    break
-            else:
-                return None
-    # The replay takes the flights in the order the UGV reaches their
-    # launches (a block's later flights now leave with its first).
-    placed.sort(key=lambda fs: fs[0].launch)
-    sorties = [s for _, s in placed]
-    return replay(
-        stands,
-        drives,
-        [f for f, _ in placed],
-        lambda _f, n, _r: [sorties[n]],
-        uavs,
-        chargers,
-        ugv_id,
-        depot,
-    )

@@ -57,9 +57,11 @@ from ..model.mission import Plan
 from ..model.records import FleetDetails, PaperDetails, TeamRecord
 from ..model.scenario import Scenario
 from ..solvers.bounds import fleet_lower_bound, mission_lower_bound
-from .pairs import fly_in_blocks, fly_in_turn, fly_together
+from .blocks import fly_in_blocks, fly_in_turn
+from .pairs import fly_together
 from .paper import shared_paper_plans
 from .processes import in_processes, process_count
+from .roads import on_the_finest_road
 from .squad import depot_sorties, paper_squad, planning_uav
 
 #: Rotations of the sector cuts tried when dividing the points.
@@ -221,55 +223,13 @@ def _teams_plan(scenario, fleet, method, planned) -> FleetPlan:
         records.append(record)
         stops += team_stops
         roads.append(road)
-    scenario, legs = _on_the_finest_road(scenario, legs, roads)
+    scenario, legs = on_the_finest_road(scenario, legs, roads)
     depot = (float(scenario.depot[0]), float(scenario.depot[1]))
     for vid in fleet.ids:
         if vid not in legs:
             legs[vid] = (_at_home(depot, fleet, vid),)
     details = FleetDetails(teams=tuple(records), stops=tuple(stops))
     return FleetPlan(scenario, fleet, legs, method, PlanInfo(details=details))
-
-
-def _on_the_finest_road(scenario, legs, roads):
-    """The fleet on one road network: the finest the teams drove on (the
-    meet-anywhere search cuts long edges into collinear pieces, the same
-    cuts for every team), every drive and ride path given the cut nodes
-    it passes through, so that each segment is an edge of that network."""
-    finer = [r for r in roads if r is not None]
-    if scenario.road is None or not finer:
-        return scenario, legs
-    road = max(finer, key=lambda r: len(r.nodes))
-    if len(road.nodes) == len(scenario.road.nodes):
-        return scenario, legs
-    cuts = road.nodes[len(scenario.road.nodes) :]
-    refined = {
-        vid: tuple(
-            replace(leg, path=_through(leg.path, cuts))
-            if leg.mode in (Mode.DRIVE, Mode.RIDE) and len(leg.path) > 1
-            else leg
-            for leg in timeline
-        )
-        for vid, timeline in legs.items()
-    }
-    return scenario.replace(road=road), refined
-
-
-def _through(path, cuts: np.ndarray) -> tuple:
-    """``path`` with every cut node that lies on one of its segments."""
-    out = [path[0]]
-    for a, b in pairwise(path):
-        a_, b_ = np.asarray(a), np.asarray(b)
-        ab = b_ - a_
-        length2 = float(ab @ ab)
-        if length2 > 0:
-            t = (cuts - a_) @ ab / length2
-            foot = a_ + t[:, None] * ab
-            off = np.hypot(*(cuts - foot).T)
-            on = np.flatnonzero((off <= 1e-6) & (t > 1e-12) & (t < 1 - 1e-12))
-            for k in on[np.argsort(t[on], kind="stable")]:
-                out.append((float(cuts[k][0]), float(cuts[k][1])))
-        out.append(b)
-    return tuple(out)
 
 
 def _at_home(depot, fleet: Fleet, vid: str) -> Leg:
@@ -470,7 +430,7 @@ def _fast_charged(sub, fleet, team, lead, plan_one, plan_args, ids, left):
     ``min(k, c)`` times as fast (``k`` UAVs, ``c`` chargers), shared by
     the team: its
     recharges stand for the side-by-side charges of a block of flights
-    (:func:`~uavugv.planners.pairs.fly_in_blocks`), so the UGV's route
+    (:func:`~uavugv.planners.blocks.fly_in_blocks`), so the UGV's route
     and the flights are made for the team's charging, not one UAV's.
     Within the ``left`` seconds of the fleet's budget."""
     times = min(len(team.uavs), fleet.chargers[team.ugv])
