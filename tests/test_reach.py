@@ -1,4 +1,5 @@
-"""The reach bound: exact where the shortest walk is plain, below the
+"""The reach bound: exact where the shortest walk is plain (dead ends
+too, a set reaching across branches counted where it must), below the
 brute-force shortest walk through the points' sets, below exhaustive
 optima, divided among several UGVs, and tighter than the other bounds on a
 road with far-flung points."""
@@ -20,6 +21,7 @@ from uavugv.solvers.bounds import (
 )
 from uavugv.solvers.reach import (
     SLACK,
+    bridge_walk_bound,
     reach_time,
     set_distances,
     subset_tour_bound,
@@ -27,7 +29,10 @@ from uavugv.solvers.reach import (
 
 
 def _walk(scenario, radius):
-    return subset_tour_bound(set_distances(scenario, radius), radius)
+    """The bound on the walk, ``W``: the larger of the subset tour and the
+    dead ends."""
+    subset = subset_tour_bound(set_distances(scenario, radius), radius)
+    return max(subset, bridge_walk_bound(scenario, radius))
 
 
 def _line_road(length, pieces=1):
@@ -64,6 +69,74 @@ def test_point_beside_a_road_is_reached_where_the_disk_meets_it():
 def test_free_terrain_point_is_reached_from_its_disk():
     s = Scenario((0.0, 0.0), np.array([[0.0, 9000.0], [100.0, 0.0]]))
     assert _walk(s, 3000.0) == pytest.approx(2 * 6000.0)
+
+
+def _comb(teeth, tooth=3000.0, step=2000.0):
+    """A road along the x axis from the depot, ``teeth`` dead ends of
+    ``tooth`` m going up from it every ``step`` m."""
+    nodes = [(0.0, 0.0)]
+    edges = []
+    for i in range(1, teeth + 1):
+        nodes += [(i * step, 0.0), (i * step, tooth)]
+        base = len(nodes) - 2
+        edges += [(base - 2 if i > 1 else 0, base), (base, base + 1)]
+    return RoadNetwork(np.array(nodes), np.array(edges))
+
+
+def test_dead_ends_of_a_comb_are_driven_down_and_back():
+    """Points 500 m beyond the tips of a comb's teeth, radius 1 km: the walk
+    drives the whole back (8 km) and each tooth up to 1.5 km below its tip
+    (within the disk, 0.5 km of it), each twice."""
+    road = _comb(4)
+    tips = road.nodes[2::2] + np.array([0.0, 500.0])
+    s = Scenario((0.0, 0.0), tips, road)
+    expected = 2 * (8000.0 + 4 * (3000.0 - 500.0))
+    assert bridge_walk_bound(s, 1000.0) == pytest.approx(expected)
+    assert _walk(s, 1000.0) == pytest.approx(expected)
+    assert _walk(s, 1000.0) <= _brute_walk(s, 1000.0) + 1e-6
+
+
+def test_a_set_across_two_dead_ends_counts_only_where_both_are_reached():
+    """A point between the tips of two teeth 2 km apart, radius 1.2 km: its
+    disk meets both teeth (the UAV may reach it from either), so neither
+    tooth must be driven, only the back up to the second tooth's foot;
+    the tip points of a third tooth count in full."""
+    road = _comb(3)
+    between = [[3000.0, 2800.0]]
+    far_tip = [[6000.0, 3500.0]]
+    s = Scenario((0.0, 0.0), np.array(between + far_tip), road)
+    r = 1200.0
+    # The back to x = 6 km, then the third tooth to r below 3.5 km.
+    expected = 2 * (6000.0 + 3500.0 - r)
+    assert bridge_walk_bound(s, r) == pytest.approx(expected)
+    assert _walk(s, r) <= _brute_walk(s, r) + 1e-6
+
+
+def test_a_ring_road_has_no_dead_end():
+    """Every edge of a ring lies on a cycle: no bridge, no dead-end bound."""
+    nodes = np.array([[0.0, 0.0], [8000.0, 0.0], [8000.0, 8000.0], [0, 8000]])
+    ring = RoadNetwork(nodes, np.array([[0, 1], [1, 2], [2, 3], [3, 0]]))
+    s = Scenario((0.0, 0.0), np.array([[8000.0, 8500.0]]), ring)
+    assert bridge_walk_bound(s, 1000.0) == 0.0
+    assert _walk(s, 1000.0) > 0
+
+
+def test_dead_ends_on_both_sides_of_the_depot():
+    """The depot in the middle of a straight road: both halves are dead
+    ends, driven out and back each."""
+    nodes = np.array([[-6000.0, 0.0], [0.0, 0.0], [9000.0, 0.0]])
+    road = RoadNetwork(nodes, np.array([[0, 1], [1, 2]]))
+    s = Scenario((0.0, 0.0), np.array([[-6000.0, 0], [9000.0, 0]]), road)
+    assert bridge_walk_bound(s, 2000.0) == pytest.approx(2 * (4000 + 7000))
+
+
+def test_dead_ends_tighten_the_walk_on_a_road_suite_tree():
+    """The road suite's roads are trees: on large-03 the dead ends give a
+    longer walk than Held and Karp's bound on the subsets."""
+    s = make_scenario("road", "large", 3)
+    radius = UAV().coverage_radius + SLACK
+    subset = subset_tour_bound(set_distances(s, radius), radius)
+    assert bridge_walk_bound(s, radius) > 1.1 * subset
 
 
 def test_near_points_need_no_drive():

@@ -6,8 +6,9 @@ import itertools
 
 import numpy as np
 import pytest
+from helpers import assert_valid
 
-from uavugv import UAV, UGV, Scenario, free_scenario
+from uavugv import UAV, UGV, Scenario, free_scenario, road_scenario
 from uavugv.experiments.suites import make_scenario
 from uavugv.model.geometry import SAME_PLACE, distance_matrix
 from uavugv.model.ground import Ground
@@ -100,6 +101,39 @@ def test_standing_bound_below_the_exhaustive_optimum(scale, seed):
     bound = mission_lower_bound(s, uav, ugv)
     assert 0 < bound.standing <= exact.mission_time
     assert bound.bound <= exact.mission_time
+
+
+def test_the_program_drives_at_least_the_walk():
+    """With a walk ``W`` to drive and the far tour within it, the program
+    answers at least ``W / v_g``; an off-road flight beyond the UAV's first
+    charge adds the UGV's standing for its recharge."""
+    uav, ugv = UAV(), UGV()
+    walk = 60_000.0
+    driven = standing_time(1000.0, 2000.0, uav, ugv, 311.0, walk=walk)
+    assert driven >= walk / ugv.speed * (1 - 1e-5)
+    flown = 3 * uav.range
+    both = standing_time(
+        1000.0, 2000.0, uav, ugv, 311.0, walk=walk, flown=flown
+    )
+    assert both > driven
+    # Without the walk, the flight alone: less than with both.
+    alone = standing_time(1000.0, 2000.0, uav, ugv, 311.0, flown=flown)
+    assert alone < both
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_bound_below_the_exhaustive_optimum_with_points_off_the_road(seed):
+    """On 5 points of a type B road (off it too), every part of the bound,
+    the walk and the off-road flight counted together in the standing
+    program, stays below the exhaustive search's optimum."""
+    uav, ugv = UAV(), UGV()
+    s = road_scenario("small", "B", seed=seed)
+    rng = np.random.default_rng(seed)
+    s = s.replace(points=s.points[np.sort(rng.choice(s.n_points, 5, False))])
+    exact = exhaustive(Ground.of(s), uav, ugv)
+    assert_valid(exact)
+    bound = mission_lower_bound(s, uav, ugv)
+    assert 0 < bound.bound <= exact.mission_time
 
 
 def test_standing_bound_is_tighter_than_the_tour_bound_on_the_free_suite():

@@ -49,4 +49,4 @@ from .planners.options import TourOptions as TourOptions
 from .verify import Report as Report
 from .verify import verify as verify
 
-__version__ = "0.9.0"
+__version__ = "0.10.0"

@@ -54,7 +54,8 @@ then riding, or flying and recharging.)
 
 **Standing.** For one UAV and one UGV, the larger of these and the
 standing bound (:mod:`uavugv.solvers.standing`), which charges the UGV
-for the time it stands while the UAV recharges on it.
+for the time it stands while the UAV recharges on it, also counting the
+drive the reach bound's walk forces on the UGV and the off-road flight.
 
 **Reach.** And the reach bound (:mod:`uavugv.solvers.reach`): every point
 lies within half a UAV's range of a UGV's way, which on a road network
@@ -71,7 +72,7 @@ from ..model.info import LowerBound
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV, RechargeModel
 from .held_karp import ascent_steps, held_karp_ascent
-from .reach import reach_time
+from .reach import reach_walk
 from .standing import Crew, standing_bound
 
 
@@ -100,19 +101,22 @@ def distance_to_road(points: np.ndarray, road) -> np.ndarray:
     return gap.min(axis=1)
 
 
-def off_road_flight(scenario: Scenario) -> float:
+def off_road_flight(scenario: Scenario, beyond: float = 0.0) -> float:
     """A lower bound on the UAV's flown distance, m: the points off the
-    road network need it (module docstring, "UAV work"); 0 on free
-    terrain."""
+    road network need it (module docstring, "UAV work"); only the points
+    farther than ``beyond`` from the depot count, their flight segments
+    still ending at any off-road point; 0 on free terrain."""
     road = scenario.road
     if road is None or scenario.n_points == 0:
         return 0.0
     off = scenario.points[scenario.point_nodes < 0]
-    if len(off) == 0:
+    far = np.hypot(*(off - np.asarray(scenario.depot)).T) > beyond
+    if not far.any():
         return 0.0
-    to_road = distance_to_road(off, road)
-    near = distance_matrix(off)
-    np.fill_diagonal(near, np.inf)
+    to_road = distance_to_road(off[far], road)
+    near = distance_matrix(off[far], off)
+    # A point's own column: its distance to itself is no segment.
+    near[np.arange(len(to_road)), np.flatnonzero(far)] = np.inf
     options = np.column_stack([to_road, to_road, near])
     two = np.sort(options, axis=1)[:, :2]
     return float(two.sum() / 2)
@@ -163,7 +167,7 @@ def fleet_lower_bound(
     candidate teams, does without): the standing bound for the fleet
     (:mod:`uavugv.solvers.standing`, "Fleets"), with at most ``chargers``
     UAVs charging and ``carry`` riding on one UGV at once (default: every
-    UAV); 0 otherwise.
+    UAV), with the reach bound's walk if ``reach``; 0 otherwise.
     **Reach** (only if ``reach``: it searches the road from every point):
     the reach bound (:mod:`uavugv.solvers.reach`), for any fleet; 0
     otherwise.
@@ -189,12 +193,21 @@ def fleet_lower_bound(
     most = max(u.usable_energy for u in uavs)
     rho = max(_rate(u) for u in uavs)
     work = flight + max(0.0, (per_metre * flight * v_air - most) / rho)
+    walk, one_walk = reach_walk(scenario, uavs) if reach else (0.0, 0.0)
     stand = 0.0
     if standing:
         crew = Crew(k, len(ugvs), chargers or k, carry or k)
         uav, ugv = _best_of(uavs), _best_of(ugvs)
-        stand = standing_bound(scenario, uav, ugv, rho, fleet=crew)
-    drive = reach_time(scenario, uavs, ugvs) if reach else 0.0
+        stand = standing_bound(
+            scenario,
+            uav,
+            ugv,
+            rho,
+            fleet=crew,
+            walk=walk,
+            flown=lambda radius: off_road_flight(scenario, radius),
+        )
+    drive = max(walk / len(ugvs), one_walk) / v_ground
     return LowerBound(
         farthest,
         work,

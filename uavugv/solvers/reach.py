@@ -39,6 +39,19 @@ and ``v`` at ``L - s2`` gives, at every node, no more than its distance
 from ``N(P)``; two sets on one edge are also no farther apart than the gap
 between their intervals.
 
+**Dead ends.** Take a bridge ``e = (u, v)`` of the road (an edge whose
+removal disconnects it), ``u`` on the depot's side. If some ``N(P)`` lies
+wholly on ``e`` and beyond it, at no less than ``t`` from ``u`` along
+``e`` (``t = L_e`` if it lies wholly beyond ``v``), the walk reaches a
+place of ``N(P)`` and returns to the depot, and every way from the depot
+there runs along ``e`` from ``u``: it covers the first ``t`` of ``e`` at
+least twice. Distinct bridges are distinct edges, so the walk is at least
+``2 sum_e t_e``, with ``t_e`` the largest such ``t`` over the points
+(:func:`bridge_walk_bound`). On a tree-shaped road, whose every edge is a
+bridge, that is the subtree the walk must enter, the dead ends that Held
+and Karp's bound on a subset of the points (below) can only partly see.
+The bound on the walk, ``W``, is the larger of the two.
+
 **Several UGVs.** Their walks all pass through the depot, so together they
 form a connected closed walk through every ``N(P)``: the longest of the
 ``m`` is at least the bound ``W`` over ``m``, and one of them reaches the
@@ -67,11 +80,96 @@ def reach_time(scenario: Scenario, uavs, ugvs) -> float:
     points."""
     if scenario.n_points == 0:
         return 0.0
+    walk, farthest = reach_walk(scenario, uavs)
+    return max(walk / len(ugvs), farthest) / max(g.speed for g in ugvs)
+
+
+def reach_walk(scenario: Scenario, uavs) -> tuple[float, float]:
+    """``W``, the least the UGVs' closed walks drive together, and the
+    least one of them drives (the farthest set and back), m, for the
+    coverage radius of the fleet's ``uavs`` (module docstring); 0 without
+    points."""
+    if scenario.n_points == 0:
+        return 0.0, 0.0
     radius = max(u.coverage_radius for u in uavs) + SLACK
     d = set_distances(scenario, radius)
     walk = subset_tour_bound(d, radius)
-    farthest = 2 * float(d[0, 1:].max())
-    return max(walk / len(ugvs), farthest) / max(g.speed for g in ugvs)
+    if scenario.road is not None:
+        walk = max(walk, bridge_walk_bound(scenario, radius))
+    return walk, 2 * float(d[0, 1:].max())
+
+
+def bridge_walk_bound(scenario: Scenario, radius: float) -> float:
+    """The dead-end bound on the closed walk from the depot through every
+    ``N(P)`` (module docstring, "Dead ends"), m: twice the part of each
+    bridge of the road some point's set lies beyond; 0 in free terrain."""
+    road = scenario.road
+    if road is None or scenario.n_points == 0 or len(road.edges) == 0:
+        return 0.0
+    nodes, edges = road.nodes, road.edges
+    hit, s1, s2, length = _intervals(scenario.points, nodes, edges, radius)
+    first, last, bridges = _bridges(len(nodes), edges, scenario.depot_node)
+    # An edge lies beyond a bridge (near, far) iff its endpoint nearer the
+    # depot in the search tree is in the far node's subtree: the numbers
+    # first[far] .. last[far]. Edges the search never reached count as
+    # outside every subtree, so a point they can serve proves nothing.
+    ends = first[edges]
+    top = np.where((ends < 0).any(axis=1), -1, ends.min(axis=1))
+    served = hit.any(axis=1)
+    total = 0.0
+    for e, near, far in bridges:
+        beyond = (top >= first[far]) & (top <= last[far])
+        beyond[e] = True
+        wholly = served & ~(hit & ~beyond[None]).any(axis=1)
+        if not wholly.any():
+            continue
+        # How far along e, from its depot end, each set begins.
+        start = s1[:, e] if edges[e, 0] == near else length[e] - s2[:, e]
+        depth = np.where(hit[:, e], start, length[e])
+        total += float(depth[wholly].max())
+    return 2 * total
+
+
+def _bridges(n_nodes: int, edges: np.ndarray, root: int):
+    """Tarjan's bridges of the road from ``root``: each node's number in a
+    depth-first search (``first``, -1 if unreached) and the last number
+    in its subtree (``last``), and the bridges as (edge, near node, far
+    node), the far node the one whose subtree the bridge leads into."""
+    adjacent: list[list[tuple[int, int]]] = [[] for _ in range(n_nodes)]
+    for k, (a, b) in enumerate(edges.tolist()):
+        if a != b:
+            adjacent[a].append((b, k))
+            adjacent[b].append((a, k))
+    first = np.full(n_nodes, -1)
+    last = np.full(n_nodes, -1)
+    low = np.zeros(n_nodes, dtype=int)
+    bridges = []
+    first[root] = low[root] = 0
+    count = 1
+    # Iterative: a road may be thousands of edges deep. Each entry is a
+    # node, the edge it was entered by, and its neighbours still to see.
+    stack = [(root, -1, iter(adjacent[root]))]
+    while stack:
+        node, entered_by, todo = stack[-1]
+        for other, k in todo:
+            if k == entered_by:
+                continue  # a parallel edge is another k, so no bridge
+            if first[other] >= 0:
+                low[node] = min(low[node], first[other])
+                continue
+            first[other] = low[other] = count
+            count += 1
+            stack.append((other, k, iter(adjacent[other])))
+            break
+        else:
+            stack.pop()
+            last[node] = count - 1
+            if stack:
+                parent = stack[-1][0]
+                low[parent] = min(low[parent], low[node])
+                if low[node] > first[parent]:
+                    bridges.append((entered_by, parent, node))
+    return first, last, bridges
 
 
 def set_distances(scenario: Scenario, radius: float) -> np.ndarray:

@@ -67,6 +67,19 @@ ridden. The bound is
 the best over a few radii ``s`` (:data:`RADII`, fractions of the coverage
 radius ``R / 2``), each valid.
 
+**What the UGV must drive and the UAV must fly.** Two more facts hold
+for every plan. The UGV's way passes within the coverage radius of every
+point, so it drives at least the reach bound's walk ``W``
+(:mod:`uavugv.solvers.reach`): ``g_in + g_out >= W``. A point off the
+road outside ``D`` is visited in flight, by an excursion that leaves
+``D``, and each of its two flight segments is at least its distance to
+the road or to another off-road point: ``f_in + f_out >= D_off``, the
+off-road flight of those points (:func:`uavugv.solvers.bounds.
+off_road_flight`). With both, the drive the UAV's reach forces on the UGV
+and the standing its flights force on it are counted together, where the
+bounds apart take the larger: on a road with long dead ends and targets
+beside it, both are large.
+
 **Fleets.** With ``k`` UAVs and ``m`` UGVs, at most ``c`` UAVs charging
 and ``a`` riding on one UGV at once, write each quantity above per
 vehicle and sum: every UGV's drive and standing fit in ``T``, so ``g /
@@ -77,7 +90,8 @@ once, so ``t_g <= min(c, k) st``; at most ``min(a, k)`` ride at once, so
 ``r_out <= min(a, k) g_out`` and ``r_in <= min(a, k) g_in``. Every
 vehicle's closed walk (a UAV's flights, rides and stays are one) passes
 through the depot, so their union is connected and its degrees even: the
-far tour is still ``H <= g_out + f_out + r_out``, now sums. The
+far tour is still ``H <= g_out + f_out + r_out``, now sums, and so are
+the drive ``W`` and the flight ``D_off``. The
 crossings hold for the sums (``n`` counts every UAV's excursions), and a
 UGV that leaves still puts ``2 s`` in ``g_in``. The energy bounds sum to
 ``P f / v_a <= n F + rho t_g`` and ``P f / v_a <= k F + rho (t_d +
@@ -93,6 +107,7 @@ solve to optimality gives no bound (0).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -137,19 +152,29 @@ def standing_time(
     rate: float,
     time_limit: float = 5.0,
     fleet: Crew | None = None,
+    walk: float = 0.0,
+    flown: float = 0.0,
 ) -> float:
     """The least mission time of the linear program of the module docstring
     for a far tour bound ``far_tour`` (m) around a disk of ``radius`` (m),
     s; ``rate`` is the UAV's fastest recharge, W; ``fleet`` the numbers of
-    a fleet's vehicles (default: one UAV and one UGV)."""
-    if far_tour <= 0:
+    a fleet's vehicles (default: one UAV and one UGV); ``walk`` and
+    ``flown`` the least the UGVs drive and the UAVs fly outside the disk's
+    excursions (``W`` and ``D_off``), m."""
+    if far_tour <= 0 and walk <= 0 and flown <= 0:
         return 0.0
     crew = fleet or Crew()
     # Which vehicles leave the disk (UAV, UGV): with a far tour to cover,
     # one of them does.
     cases = ((True, True), (True, False), (False, True))
+    if far_tour <= 0:
+        cases += ((False, False),)
+    if flown > 0:
+        # An off-road point outside the disk is flown to: the UAV leaves.
+        cases = tuple(c for c in cases if c[0])
+    need = (far_tour, walk, flown)
     answers = [
-        _least_time(far_tour, radius, uav, ugv, rate, *leave, time_limit, crew)
+        _least_time(need, radius, uav, ugv, rate, *leave, time_limit, crew)
         for leave in cases
     ]
     return max(0.0, min(answers)) * (1 - TOLERANCE)
@@ -174,7 +199,7 @@ class Crew:
 
 
 def _least_time(
-    far_tour,
+    need,
     radius,
     uav,
     ugv,
@@ -184,6 +209,7 @@ def _least_time(
     time_limit,
     crew: Crew,
 ) -> float:
+    far_tour, walk, flown = need
     solver = pywraplp.Solver.CreateSolver("GLOP")
     solver.SetTimeLimit(int(time_limit * 1000))
     inf = solver.infinity()
@@ -219,6 +245,10 @@ def _least_time(
     solver.Add(flight * power <= n * energy + rate * tg)
     solver.Add(flight * power <= energy * k + rate * (td + tg))
     solver.Add(g_out + f_out + r_out >= far_tour)
+    if walk > 0:
+        solver.Add(g_in + g_out >= walk)
+    if flown > 0:
+        solver.Add(f_in + f_out >= flown)
     solver.Minimize(T)
     if solver.Solve() != pywraplp.Solver.OPTIMAL:
         return 0.0
@@ -231,17 +261,30 @@ def standing_bound(
     ugv: UGV,
     rate: float,
     fleet: Crew | None = None,
+    walk: float = 0.0,
+    flown: Callable[[float], float] | None = None,
 ) -> float:
     """The standing bound (module docstring), s: the best over
     :data:`RADII`; 0 for a scenario without points. ``fleet``: the numbers
-    of a fleet's vehicles, ``uav`` and ``ugv`` then its best ("Fleets")."""
+    of a fleet's vehicles, ``uav`` and ``ugv`` then its best ("Fleets");
+    ``walk`` the least the UGVs drive (``W``, m); ``flown(s)`` the least the
+    UAVs fly to the off-road points farther than ``s`` from the depot
+    (``D_off``, m; default none)."""
     if scenario.n_points == 0:
         return 0.0
     best = 0.0
     for fraction in RADII:
         radius = fraction * uav.coverage_radius
         far = contracted_tour_bound(scenario, radius)
-        best = max(
-            best, standing_time(far, radius, uav, ugv, rate, fleet=fleet)
+        least = standing_time(
+            far,
+            radius,
+            uav,
+            ugv,
+            rate,
+            fleet=fleet,
+            walk=walk,
+            flown=flown(radius) if flown else 0.0,
         )
+        best = max(best, least)
     return best
