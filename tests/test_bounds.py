@@ -6,13 +6,14 @@ import itertools
 import numpy as np
 import pytest
 
-from uavugv import UAV, UGV, Scenario, free_scenario
+from uavugv import UAV, UGV, RoadNetwork, Scenario, free_scenario
 from uavugv.model.geometry import distance_matrix
 from uavugv.model.ground import Ground
 from uavugv.planners.exhaustive import exhaustive
 from uavugv.solvers.bounds import (
     held_karp_bound,
     mission_lower_bound,
+    off_road_flight,
 )
 from uavugv.solvers.tour import tour_length
 
@@ -47,6 +48,32 @@ def test_farthest_point_round_trip():
     s = Scenario((0.0, 0.0), np.array([[10_000.0, 0.0]]))
     bound = mission_lower_bound(s, uav, ugv)
     assert bound.farthest == pytest.approx(2 * 10_000 / uav.speed)
+
+
+def _straight_road(scenario_points):
+    road = RoadNetwork(np.array([[-5000.0, 0.0], [5000.0, 0.0]]), [[0, 1]])
+    return Scenario((-5000.0, 0.0), np.array(scenario_points), road)
+
+
+def test_off_road_flight_of_a_lone_point_is_its_way_out_and_back():
+    """A point 1 km off the road: out and back, each end two metres short
+    (a visit counts within a metre)."""
+    s = _straight_road([[0.0, 1000.0]])
+    assert off_road_flight(s) == pytest.approx(2 * (1000.0 - 2.0))
+
+
+def test_off_road_flight_of_two_points_shares_the_edge_between_them():
+    """Two points 300 m apart, 1 km off the road: road, one, the other,
+    road is 2.3 km; the bound counts each point's way to the road once
+    and half the edge between them for each, less the tolerances, and
+    stays below that flight. Beyond a radius only the far point counts,
+    its edge to the near one still half."""
+    s = _straight_road([[0.0, 1000.0], [300.0, 1000.0]])
+    per_point = (1000.0 - 2.0) + (150.0 - 2.0)
+    assert off_road_flight(s) == pytest.approx(2 * per_point)
+    assert off_road_flight(s) <= 2300.0
+    # The depot is at x = -5 km: the second point is 5.39 km from it.
+    assert off_road_flight(s, beyond=5200.0) == pytest.approx(per_point)
 
 
 def test_no_points_no_bound():

@@ -20,12 +20,15 @@ least ``tau_r >= (P tau_f - F_u) / rho`` (it starts full) and cannot fly
 while recharging, so ``T >= tau_f + max(0, (P tau_f - F_u) / rho)``. On a
 road network the points off the road only the UAV can visit: each lies on
 a stretch of the UAV's path that leaves the road and comes back, so two
-edges of that path meet at the point, each at least as long as the
-distance to the nearest other off-road point or to the road (the UGV can
-stand anywhere on an edge); an edge between two off-road points is
-counted from both ends, so half of each end's two shortest distances,
-summed over the off-road points, is at most the UAV's flown distance
-(:func:`off_road_flight`).
+edges of that path meet at the point. Give each point its two edge ends:
+an edge to the road (or to a place on it: the UGV stands only there) is
+the point's alone and at least its distance to the road; an edge between
+two off-road points is shared, half of it to each, and each half at
+least half their distance. So each point's two cheapest ends (its
+distance to the road, twice, or half its distance to another off-road
+point), summed over the off-road points, are at most the UAV's flown
+distance (:func:`off_road_flight`; a visit counts within a metre of the
+point, so every distance is taken two metres short).
 
 **Tour.** The UAV's trajectory (its flights and its rides on the UGV) and
 the UGV's are closed walks from the depot, so their union is a connected
@@ -66,7 +69,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model.geometry import distance_matrix
+from ..model.geometry import SAME_PLACE, distance_matrix
 from ..model.ground import Ground
 from ..model.info import LowerBound
 from ..model.scenario import Scenario
@@ -117,9 +120,11 @@ def off_road_flight(scenario: Scenario, beyond: float = 0.0) -> float:
     near = distance_matrix(off[far], off)
     # A point's own column: its distance to itself is no segment.
     near[np.arange(len(to_road)), np.flatnonzero(far)] = np.inf
-    options = np.column_stack([to_road, to_road, near])
-    two = np.sort(options, axis=1)[:, :2]
-    return float(two.sum() / 2)
+    # A segment ends within SAME_PLACE of each point it visits; one
+    # between two points is shared, half to each (module docstring).
+    ends = np.column_stack([to_road, to_road, near / 2]) - 2 * SAME_PLACE
+    two = np.sort(np.maximum(ends, 0.0), axis=1)[:, :2]
+    return float(two.sum())
 
 
 def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
@@ -205,7 +210,11 @@ def fleet_lower_bound(
             rho,
             fleet=crew,
             walk=walk,
-            flown=lambda radius: off_road_flight(scenario, radius),
+            # A point more than SAME_PLACE outside the disk is visited
+            # from outside it: by an excursion that leaves the disk.
+            flown=lambda radius: off_road_flight(
+                scenario, radius + SAME_PLACE
+            ),
         )
     drive = max(walk / len(ugvs), one_walk) / v_ground
     return LowerBound(

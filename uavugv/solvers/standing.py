@@ -71,14 +71,15 @@ radius ``R / 2``), each valid.
 for every plan. The UGV's way passes within the coverage radius of every
 point, so it drives at least the reach bound's walk ``W``
 (:mod:`uavugv.solvers.reach`): ``g_in + g_out >= W``. A point off the
-road outside ``D`` is visited in flight, by an excursion that leaves
-``D``, and each of its two flight segments is at least its distance to
-the road or to another off-road point: ``f_in + f_out >= D_off``, the
-off-road flight of those points (:func:`uavugv.solvers.bounds.
-off_road_flight`). With both, the drive the UAV's reach forces on the UGV
-and the standing its flights force on it are counted together, where the
-bounds apart take the larger: on a road with long dead ends and targets
-beside it, both are large.
+road more than a metre outside ``D`` is visited in flight (within a metre
+of it), by an excursion that leaves ``D``, and each of its two flight
+segments is at least its distance to the road or to another off-road
+point, less two metres: ``f_in + f_out >= D_off``, the off-road flight
+of those points (:func:`~uavugv.solvers.bounds.off_road_flight`). With
+both, the drive the UAV's reach forces on the UGV and the standing its
+flights force on it are counted together, where the bounds apart take the
+larger: on a road with long dead ends and targets beside it, both are
+large.
 
 **Fleets.** With ``k`` UAVs and ``m`` UGVs, at most ``c`` UAVs charging
 and ``a`` riding on one UGV at once, write each quantity above per
