@@ -212,6 +212,29 @@ def test_the_fleet_bound_is_below_every_fleet_plan(uavs, chargers, seed):
         assert bound.bound <= exact.mission_time
 
 
+@pytest.mark.parametrize(("uavs", "ugvs", "seed"), [(2, 1, 0), (2, 2, 1)])
+def test_the_fleet_bound_is_below_fleet_plans_on_a_road(uavs, ugvs, seed):
+    """On 6 points of a type B road (dead ends, points off the road), the
+    fleet bound, dead ends and off-road flight included, stays below the
+    verified plan of 2 UAVs with 2 chargers on one UGV, and of 2 UAVs on 2
+    UGVs (the walk shared between them)."""
+    import uavugv
+
+    s = road_scenario("small", "B", seed=seed)
+    rng = np.random.default_rng(seed)
+    s = s.replace(points=s.points[np.sort(rng.choice(s.n_points, 6, False))])
+    p = uavugv.plan(
+        s, "best", uavs=uavs, ugvs=ugvs, chargers=2, time_limit=30,
+        rendezvous_max_evals=2000,
+    )  # fmt: skip
+    assert uavugv.verify(p).ok, str(uavugv.verify(p))
+    bound = fleet_lower_bound(
+        s, (UAV(),) * uavs, (UGV(),) * ugvs, chargers=2, carry=uavs
+    )
+    assert 0 < bound.bound <= p.mission_time
+    assert bound.bound == pytest.approx(p.info.lower_bound.bound)
+
+
 def test_different_uavs_are_bounded_by_the_fleet_best():
     """A fleet of a fast UAV and a big one is bounded by one with the best
     of each, never above the bound of either UAV's fleet of two alike."""
