@@ -12,7 +12,7 @@ import numpy as np
 from ..model.geometry import polyline_length
 from ..model.legs import Leg, Point
 from ..model.vehicles import UAV
-from .pairs import Assign, Flight, Sortie, anchored, replay, share
+from .pairs import Flight, Sortie, share
 
 
 def fly_in_blocks(
@@ -48,50 +48,39 @@ def fly_in_blocks(
     """
     k = len(uavs)
     size = max(1, min(k, chargers) if block is None else min(block, k))
-    anchored_ = anchored(uav_legs, ugv_legs)
-    if anchored_ is None:
-        return None
-    stands, drives, flights = anchored_
-    placed: list[tuple[Flight, Sortie]] = []
-    for j in range(0, len(flights), size):
-        group = flights[j : j + size]
-        first, final = group[0].launch, group[-1].land
-        for i, f in enumerate(group):
-            who = (j + i) % k
-            u = uavs[who]
-            coords = [tuple(map(float, p)) for p in points[list(f.visits)]]
-            for launch, land in (
-                (first, final),
-                (f.launch, final),
-                (first, f.land),
-                (f.launch, f.land),
-            ):
-                path = (stands[launch].at, *coords, stands[land].at)
-                energy = u.power * polyline_length(path) / u.speed
-                if energy <= u.usable_energy * (1 - 1e-9):
-                    placed.append(
-                        (
-                            Flight(launch, land, f.visits),
-                            Sortie(who, land, f.visits, path),
+
+    def who_flies(stands, _drives, flights):
+        placed: list[tuple[Flight, Sortie]] = []
+        for j in range(0, len(flights), size):
+            group = flights[j : j + size]
+            first, final = group[0].launch, group[-1].land
+            for i, f in enumerate(group):
+                who = (j + i) % k
+                coords = _coords(points, f.visits)
+                for launch, land in (
+                    (first, final),
+                    (f.launch, final),
+                    (first, f.land),
+                    (f.launch, f.land),
+                ):
+                    path = (stands[launch].at, *coords, stands[land].at)
+                    if _fits(uavs[who], path):
+                        placed.append(
+                            (
+                                Flight(launch, land, f.visits),
+                                Sortie(who, land, f.visits, path),
+                            )
                         )
-                    )
-                    break
-            else:
-                return None
-    # The replay takes the flights in the order the UGV reaches their
-    # launches (a block's later flights now leave with its first).
-    placed.sort(key=lambda fs: fs[0].launch)
-    sorties = [s for _, s in placed]
-    return replay(
-        stands,
-        drives,
-        [f for f, _ in placed],
-        lambda _f, n, _r: [sorties[n]],
-        uavs,
-        chargers,
-        ugv_id,
-        depot,
-    )
+                        break
+                else:
+                    return None
+        # The replay takes the flights in the order the UGV reaches their
+        # launches (a block's later flights now leave with its first).
+        placed.sort(key=lambda fs: fs[0].launch)
+        sorties = [s for _, s in placed]
+        return [f for f, _ in placed], lambda _f, n, _r: [sorties[n]]
+
+    return share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot)
 
 
 def fly_in_turn(
@@ -111,8 +100,10 @@ def fly_in_turn(
     mission to share is one planned for a UAV ``k`` times as fast.
     """
 
-    def who_flies(stands, drives, flights) -> Assign:
-        return lambda f, n, r: _next_uav(points, uavs, stands, flights, f, n)
+    def who_flies(stands, _drives, flights):
+        return flights, lambda f, n, _r: _next_uav(
+            points, uavs, stands, flights, f, n
+        )
 
     return share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot)
 
@@ -120,13 +111,23 @@ def fly_in_turn(
 def _next_uav(points, uavs, stands, flights, f: Flight, n: int):
     """The sortie of flight ``n`` flown in turn, by UAV ``n mod k``."""
     k = len(uavs)
-    u = uavs[n % k]
     here = stands[f.launch].at
-    coords = [tuple(map(float, p)) for p in points[list(f.visits)]]
+    coords = _coords(points, f.visits)
     nxt = flights[n + k].launch if n + k < len(flights) else f.land
     for land in range(max(nxt, f.land), f.land - 1, -1):
         path = (here, *coords, stands[land].at)
-        energy = u.power * polyline_length(path) / u.speed
-        if energy <= u.usable_energy * (1 - 1e-9):
+        if _fits(uavs[n % k], path):
             return [Sortie(n % k, land, f.visits, path)]
     return None
+
+
+def _coords(points: np.ndarray, visits) -> list[Point]:
+    """The places of a flight's ``visits``, in order."""
+    return [tuple(map(float, p)) for p in points[list(visits)]]
+
+
+def _fits(uav: UAV, path) -> bool:
+    """Whether ``uav`` flies ``path`` on its usable battery (a part in a
+    billion spare, for rounding)."""
+    energy = uav.power * polyline_length(path) / uav.speed
+    return energy <= uav.usable_energy * (1 - 1e-9)

@@ -407,7 +407,7 @@ def _top_up(r: Replay, riders, free: list[float], leave: float) -> None:
             free[j] = r.charge(t, start, energy)
 
 
-def anchored(uav_legs, ugv_legs):
+def _anchored(uav_legs, ugv_legs):
     """The UGV's stands and drives and the one-UAV mission's flights
     anchored to them, or ``None`` if a flight is not anchored."""
     stands, drives = route_of(ugv_legs)
@@ -421,16 +421,19 @@ def anchored(uav_legs, ugv_legs):
 
 def share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot):
     """Anchor the one-UAV mission's flights to the UGV's stands and
-    replay it with ``who_flies(stands, drives, flights)`` as ``assign``
-    (``None`` if a flight is not anchored)."""
-    anchored_ = anchored(uav_legs, ugv_legs)
-    if anchored_ is None:
+    replay the flights and ``assign`` that ``who_flies(stands, drives,
+    flights)`` gives (the anchored flights, or others made of them; its
+    ``None``: the way does not fit); ``None`` if a flight is not
+    anchored or the way does not fit."""
+    anchored = _anchored(uav_legs, ugv_legs)
+    if anchored is None:
         return None
-    stands, drives, flights = anchored_
-    assign = who_flies(stands, drives, flights)
-    return replay(
-        stands, drives, flights, assign, uavs, chargers, ugv_id, depot
-    )
+    stands, drives, flights = anchored
+    way = who_flies(stands, drives, flights)
+    if way is None:
+        return None
+    flown, assign = way
+    return replay(stands, drives, flown, assign, uavs, chargers, ugv_id, depot)
 
 
 def fly_together(
@@ -454,8 +457,10 @@ def fly_together(
         be cut to fit the UAVs.
     """
 
-    def who_flies(stands, drives, flights) -> Assign:
-        return lambda f, _n, r: _cut(points, uavs, stands, drives, f, r)
+    def who_flies(stands, drives, flights):
+        return flights, lambda f, _n, r: _cut(
+            points, uavs, stands, drives, f, r
+        )
 
     return share(who_flies, uav_legs, ugv_legs, uavs, chargers, ugv_id, depot)
 
