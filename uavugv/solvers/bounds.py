@@ -75,7 +75,7 @@ from ..model.info import LowerBound
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV, RechargeModel
 from .held_karp import ascent_steps, held_karp_ascent
-from .reach import reach_walk
+from .reach import reach_walk, walk_time
 from .standing import Crew, standing_bound
 
 
@@ -198,7 +198,7 @@ def fleet_lower_bound(
     most = max(u.usable_energy for u in uavs)
     rho = max(_rate(u) for u in uavs)
     work = flight + max(0.0, (per_metre * flight * v_air - most) / rho)
-    walk, one_walk = reach_walk(scenario, uavs) if reach else (0.0, 0.0)
+    walks = reach_walk(scenario, uavs) if reach else (0.0, 0.0)
     stand = 0.0
     if standing:
         crew = Crew(k, len(ugvs), chargers or k, carry or k)
@@ -209,14 +209,14 @@ def fleet_lower_bound(
             ugv,
             rho,
             fleet=crew,
-            walk=walk,
+            walk=walks[0],
             # A point more than SAME_PLACE outside the disk is visited
             # from outside it: by an excursion that leaves the disk.
             flown=lambda radius: off_road_flight(
                 scenario, radius + SAME_PLACE
             ),
         )
-    drive = max(walk / len(ugvs), one_walk) / v_ground
+    drive = walk_time(walks, ugvs)
     return LowerBound(
         farthest,
         work,

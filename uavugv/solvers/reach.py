@@ -78,9 +78,13 @@ SLACK = 2 * SAME_PLACE
 def reach_time(scenario: Scenario, uavs, ugvs) -> float:
     """The reach bound on the mission time (module docstring), s; 0 without
     points."""
-    if scenario.n_points == 0:
-        return 0.0
-    walk, farthest = reach_walk(scenario, uavs)
+    return walk_time(reach_walk(scenario, uavs), ugvs)
+
+
+def walk_time(walks: tuple[float, float], ugvs) -> float:
+    """The time the ``ugvs`` need for the walks of :func:`reach_walk` (the
+    whole walk ``W`` shared, the farthest set one UGV's round trip), s."""
+    walk, farthest = walks
     return max(walk / len(ugvs), farthest) / max(g.speed for g in ugvs)
 
 
