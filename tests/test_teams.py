@@ -3,12 +3,15 @@
 
 from __future__ import annotations
 
+import time
+
 import pytest
 from helpers import assert_valid, without_timings
 
 from uavugv import free_scenario, plan, road_scenario
 from uavugv.model.fleet import Fleet
 from uavugv.planners import teams as teams_module
+from uavugv.planners.options import PlannerOptions
 from uavugv.planners.teams import divide
 from uavugv.solvers.bounds import fleet_lower_bound, mission_lower_bound
 
@@ -130,9 +133,39 @@ def test_teams_planned_in_processes_are_the_serial_plans(scenario):
     """Two UGVs' teams and the one-pair plan ``best`` weighs against them,
     planned in spawned processes: the same plan file as one after
     another (each team's budgets are counts, not seconds)."""
-    serial = plan(scenario, "best", uavs=2, ugvs=2, workers=1, **FAST)
-    spread = plan(scenario, "best", uavs=2, ugvs=2, workers=3, **FAST)
+    # One after another, each team has a share of the time limit: a
+    # limit so long that no share binds.
+    slow = {**FAST, "time_limit": 90.0}
+    serial = plan(scenario, "best", uavs=2, ugvs=2, workers=1, **slow)
+    spread = plan(scenario, "best", uavs=2, ugvs=2, workers=3, **slow)
     assert_valid(spread)
     assert without_timings(spread.to_dict()) == without_timings(
         serial.to_dict()
     )
+
+
+def test_teams_one_after_another_keep_to_the_time_limit(scenario):
+    """Two UGVs' teams planned one after another: every one-UAV plan a
+    team asks for is given a time limit that ends by the fleet's own, so
+    the fleet plan keeps to ``--time-limit`` (each team once had the
+    whole limit, and two teams could take twice as long)."""
+    calls = []
+
+    def timed(sub, method, *, uav, ugv, options, searches_only=False):
+        calls.append((time.perf_counter(), options.time_limit))
+        return plan(sub, method, uav=uav, ugv=ugv, options=options)
+
+    options = PlannerOptions().with_overrides(**FAST, workers=1)
+    deadline = time.perf_counter() + options.time_limit
+    p = teams_module.plan_fleet(
+        scenario, Fleet.of(2, 2), "best", timed, options=options
+    )
+    assert_valid(p)
+    assert len(calls) >= 2  # both sectors' teams
+    for start, given in calls:
+        # 0.01 s: the least limit a plan is given once the budget is spent
+        # (a plan may overrun its limit a little: bounds, a last solver
+        # step).
+        assert given <= max(0.01, deadline - start) + 1e-6
+    # The first team had a share, not the whole limit.
+    assert calls[0][1] < options.time_limit * 0.75

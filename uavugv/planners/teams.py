@@ -35,7 +35,11 @@ With ``options.workers != 1`` the teams of several UGVs, and that one-pair
 plan (speculatively: it is kept only where it is shorter, which its bound
 would not have ruled out), are planned at once, a spawned process each
 (:mod:`uavugv.planners.processes`): the same plan as one after another,
-unless the time limit cuts a team short.
+unless the time limit cuts a team short. One after another (the default),
+each team gets an equal share of the time left, the one-pair plan counted
+as a team still to come (it gets what the sectors left, and is skipped
+once the budget is spent); at once, each gets what is left. Either way
+the fleet's plan keeps to ``options.time_limit``.
 """
 
 from __future__ import annotations
@@ -168,19 +172,21 @@ def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
     if workers > 1:
         # Every team at once, the whole-scenario pair too (speculatively:
         # below, it is kept only where it is shorter, which its lower
-        # bound would have ruled out as the serial path does). A team's
-        # deadline travels as the seconds left: process clocks differ.
-        job = (scenario, fleet, method, plan_one, plan_args, _left(deadline))
+        # bound would have ruled out as the serial path does). The
+        # deadline travels as a wall-clock time: process clocks differ,
+        # and a team queued behind others starts late.
+        job = (scenario, fleet, method, plan_one, plan_args, _wall(deadline))
         planned = in_processes(
             _team_job, [(team, *job) for team in teams], workers
         )
     else:
-        planned = [
-            _plan_team(
-                scenario, fleet, team, method, plan_one, plan_args, deadline
-            )
-            for team in sectors
-        ]
+        planned, job = [], (method, plan_one, plan_args)
+        for k, team in enumerate(sectors):
+            # One after another: each team an equal share of what is left
+            # (the one-pair plan a team still to come), within the limit.
+            share = _left(deadline) / (len(teams) - k)
+            until = min(deadline, time.perf_counter() + share)
+            planned.append(_plan_team(scenario, fleet, team, *job, until))
     plan = _teams_plan(scenario, fleet, method, planned[: len(sectors)])
     if whole is None:
         return plan
@@ -188,21 +194,19 @@ def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
         bound = mission_lower_bound(
             scenario, fleet.uavs[whole.uavs[0]], fleet.ugvs[0]
         )
-        if bound.bound >= plan.mission_time:
-            return plan  # no plan of that one pair can be faster
-        planned.append(
-            _plan_team(
-                scenario, fleet, whole, method, plan_one, plan_args, deadline
-            )
-        )
+        if bound.bound >= plan.mission_time or _left(deadline) <= 0:
+            # No plan of that one pair can be faster, or the budget is
+            # spent (as in ``best``: the candidates so far are the answer).
+            return plan
+        planned.append(_plan_team(scenario, fleet, whole, *job, deadline))
     one = _teams_plan(scenario, fleet, method, planned[len(sectors) :])
     return one if one.mission_time < plan.mission_time - 1e-9 else plan
 
 
-def _team_job(team, scenario, fleet, method, plan_one, plan_args, left):
-    """One team's plan in a process of its own, ``left`` seconds before
-    the deadline, its paper missions shared within it."""
-    deadline = time.perf_counter() + left
+def _team_job(team, scenario, fleet, method, plan_one, plan_args, until):
+    """One team's plan in a process of its own, by ``until`` (a
+    ``time.time`` value), its paper missions shared within it."""
+    deadline = time.perf_counter() + (until - time.time())
     with shared_paper_plans():
         return _plan_team(
             scenario, fleet, team, method, plan_one, plan_args, deadline
@@ -211,6 +215,11 @@ def _team_job(team, scenario, fleet, method, plan_one, plan_args, left):
 
 def _left(deadline: float) -> float:
     return deadline - time.perf_counter()
+
+
+def _wall(deadline: float) -> float:
+    """A ``time.perf_counter`` deadline as a ``time.time`` value."""
+    return time.time() + _left(deadline)
 
 
 def _teams_plan(scenario, fleet, method, planned) -> FleetPlan:
@@ -252,6 +261,9 @@ def _plan_team(
     ugv_id = fleet.ugv_ids[team.ugv]
     if not team.points:
         return {}, TeamRecord(ugv_id, (), (), "idle", 0.0), [], None
+    # Every plan of the team within its deadline; one capped copy of the
+    # options for all, so that the squad finds the lead's paper mission.
+    plan_args = _within(plan_args, _left(deadline))
     ids = team.points
     sub = _sub_scenario(scenario, ids)
     ugv = fleet.ugvs[team.ugv]
