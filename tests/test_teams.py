@@ -9,10 +9,10 @@ import pytest
 from helpers import assert_valid, without_timings
 
 from uavugv import free_scenario, plan, road_scenario
+from uavugv.errors import InfeasibleError
 from uavugv.model.fleet import Fleet
 from uavugv.planners import teams as teams_module
 from uavugv.planners.options import PlannerOptions
-from uavugv.planners.teams import divide
 from uavugv.solvers.bounds import fleet_lower_bound, mission_lower_bound
 
 # A tenth of the meet-anywhere search's evaluations: the properties
@@ -27,19 +27,6 @@ FAST = {
 @pytest.fixture(scope="module")
 def scenario():
     return free_scenario("small", 12, seed=7)
-
-
-@pytest.mark.parametrize("k, m", [(1, 2), (2, 2), (4, 2), (3, 3)])
-def test_divide_gives_every_point_to_one_team(scenario, k, m):
-    teams = divide(scenario, Fleet.of(k, m), m)
-    assert len(teams) == m
-    ids = sorted(i for t in teams for i in t.points)
-    assert ids == list(range(scenario.n_points))
-    sizes = [len(t.points) for t in teams]
-    assert max(sizes) - min(sizes) <= 1
-    for t in teams:
-        assert t.uavs == tuple(i for i in range(k) if i % m == t.ugv)
-    assert divide(scenario, Fleet.of(k, m), m) == teams  # deterministic
 
 
 @pytest.mark.parametrize("method", ["paper-greedy", "paper-cp", "best"])
@@ -162,10 +149,28 @@ def test_teams_one_after_another_keep_to_the_time_limit(scenario):
     )
     assert_valid(p)
     assert len(calls) >= 2  # both sectors' teams
+    # However late a team starts, it gets a sixth of the limit (half of
+    # an equal share among the two sectors and the one-pair plan).
+    floor = options.time_limit / 6
     for start, given in calls:
-        # 0.01 s: the least limit a plan is given once the budget is spent
-        # (a plan may overrun its limit a little: bounds, a last solver
-        # step).
-        assert given <= max(0.01, deadline - start) + 1e-6
+        assert given <= max(floor, deadline - start) + 1e-6
     # The first team had a share, not the whole limit.
     assert calls[0][1] < options.time_limit * 0.75
+
+
+def test_a_one_pair_plan_that_finds_nothing_leaves_the_sectors(scenario):
+    """The one-pair plan weighed against two UGVs' teams is speculative:
+    where it finds no mission in the time left, the sectors' plan
+    stands (it once ended the fleet plan with the pair's error)."""
+
+    def no_pair(sub, method, *, uav, ugv, options, searches_only=False):
+        if sub.n_points == scenario.n_points:
+            raise InfeasibleError("no tour within the time left")
+        return plan(sub, method, uav=uav, ugv=ugv, options=options)
+
+    options = PlannerOptions().with_overrides(**FAST, workers=1)
+    p = teams_module.plan_fleet(
+        scenario, Fleet.of(2, 2), "best", no_pair, options=options
+    )
+    assert_valid(p)
+    assert [t.ugv for t in p.info.details.teams] == ["ugv1", "ugv2"]

@@ -4,12 +4,8 @@ UAVs as a team.
 ``plan_fleet(scenario, fleet, method, plan_one)`` works in three steps:
 
 1. **Teams.** With ``m`` UGVs the points are cut into ``m`` sectors around
-   the depot, of about equal counts (both vehicles of every team start and
-   end there, so a sector keeps each team's tour short); of several
-   rotations of the cuts, the one whose largest team lower bound
-   (:func:`~uavugv.solvers.bounds.fleet_lower_bound` of the team, without
-   the standing and reach bounds) is least is kept.
-   UAV ``i`` joins team ``i mod m``.
+   the depot, of about equal counts, UAV ``i`` joining team ``i mod m``
+   (:func:`~uavugv.planners.sectors.divide`).
 2. **Each team's mission.** A team of one UAV is planned as today
    (``plan_one``, the one-UAV methods). A team of several UAVs flies the
    paper's mission as a squad (:func:`~uavugv.planners.squad.paper_squad`);
@@ -44,15 +40,13 @@ the fleet's plan keeps to ``options.time_limit``.
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, replace
-from itertools import pairwise
+from dataclasses import replace
 
 import numpy as np
 
-from ..errors import InfeasibleError
+from ..errors import InfeasibleError, InputError
 from ..model.fleet import Fleet, FleetPlan
 from ..model.ground import Ground
 from ..model.info import PlanInfo
@@ -60,78 +54,16 @@ from ..model.legs import Leg, Mode
 from ..model.mission import Plan
 from ..model.records import FleetDetails, PaperDetails, TeamRecord
 from ..model.scenario import Scenario
-from ..solvers.bounds import fleet_lower_bound, mission_lower_bound
+from ..solvers.bounds import mission_lower_bound
 from .blocks import fly_in_blocks, fly_in_turn
 from .pairs import fly_together
 from .paper import shared_paper_plans
 from .processes import in_processes, process_count
 from .roads import on_the_finest_road
+from .sectors import Team, divide, sub_scenario
 from .squad import depot_sorties, paper_squad, planning_uav
 
-#: Rotations of the sector cuts tried when dividing the points.
-ROTATIONS = 8
-
 PlanOne = Callable[..., Plan]
-
-
-@dataclass(frozen=True)
-class Team:
-    """One UGV, its UAVs (indices into the fleet) and its points (ids)."""
-
-    ugv: int
-    uavs: tuple[int, ...]
-    points: tuple[int, ...]
-
-
-def divide(scenario: Scenario, fleet: Fleet, teams: int) -> tuple[Team, ...]:
-    """Cut the points into ``teams`` sectors around the depot (module
-    docstring, step 1)."""
-    n = scenario.n_points
-    uavs = [
-        tuple(i for i in range(fleet.k) if i % teams == t)
-        for t in range(teams)
-    ]
-    if teams == 1 or n == 0:
-        return (Team(0, tuple(range(fleet.k)), tuple(range(n))),)
-    rel = scenario.points - np.asarray(scenario.depot)
-    angle = np.arctan2(rel[:, 1], rel[:, 0])
-    order = [int(i) for i in np.argsort(angle, kind="stable")]
-    best, best_score = None, math.inf
-    for r in range(ROTATIONS):
-        shift = (r * n) // (ROTATIONS * teams)
-        rotated = order[shift:] + order[:shift]
-        cuts = [round(t * n / teams) for t in range(teams + 1)]
-        groups = [tuple(sorted(rotated[a:b])) for a, b in pairwise(cuts)]
-        candidate = tuple(Team(t, uavs[t], g) for t, g in enumerate(groups))
-        score = max(_team_bound(scenario, fleet, team) for team in candidate)
-        if score < best_score - 1e-9:
-            best, best_score = candidate, score
-    assert best is not None
-    return best
-
-
-def _team_bound(scenario, fleet, team: Team) -> float:
-    if not team.points:
-        return 0.0
-    sub = _sub_scenario(scenario, team.points)
-    uav = fleet.uavs[team.uavs[0]] if team.uavs else fleet.uavs[0]
-    # Without the standing and reach bounds: their programs and road
-    # searches cost up to a second a team, and the division scores many
-    # candidate teams.
-    ugv = fleet.ugvs[team.ugv]
-    return fleet_lower_bound(
-        sub, (uav,), (ugv,), standing=False, reach=False
-    ).bound
-
-
-def _sub_scenario(scenario: Scenario, ids) -> Scenario:
-    return Scenario(
-        depot=scenario.depot,
-        points=scenario.points[list(ids)].reshape(-1, 2),
-        road=scenario.road,
-        name=scenario.name,
-        crs=scenario.crs,
-    )
 
 
 def plan_fleet(
@@ -161,13 +93,17 @@ def plan_fleet(
 
 
 def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
-    deadline = time.perf_counter() + plan_args["options"].time_limit
+    limit = plan_args["options"].time_limit
+    deadline = time.perf_counter() + limit
     sectors = divide(scenario, fleet, fleet.m)
     whole = None
     if method == "best" and fleet.m > 1 and scenario.n_points > 0:
         lead = max(range(fleet.k), key=lambda i: (fleet.uavs[i].range, -i))
         whole = Team(0, (lead,), tuple(range(scenario.n_points)))
     teams = sectors + ((whole,) if whole is not None else ())
+    # However late a team starts, its one-UAV plan gets this long: a plan
+    # cut to nothing finds no tour.
+    floor = limit / (2 * len(teams))
     workers = process_count(plan_args["options"].workers, len(teams))
     if workers > 1:
         # Every team at once, the whole-scenario pair too (speculatively:
@@ -175,17 +111,17 @@ def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
         # bound would have ruled out as the serial path does). The
         # deadline travels as a wall-clock time: process clocks differ,
         # and a team queued behind others starts late.
-        job = (scenario, fleet, method, plan_one, plan_args, _wall(deadline))
-        planned = in_processes(
-            _team_job, [(team, *job) for team in teams], workers
-        )
+        until = _wall(deadline)
+        job = (scenario, fleet, method, plan_one, plan_args, until, floor)
+        tasks = [(team, team is whole, *job) for team in teams]
+        planned = in_processes(_team_job, tasks, workers)
     else:
         planned, job = [], (method, plan_one, plan_args)
         for k, team in enumerate(sectors):
             # One after another: each team an equal share of what is left
             # (the one-pair plan a team still to come), within the limit.
-            share = _left(deadline) / (len(teams) - k)
-            until = min(deadline, time.perf_counter() + share)
+            share = max(_left(deadline) / (len(teams) - k), floor)
+            until = time.perf_counter() + share
             planned.append(_plan_team(scenario, fleet, team, *job, until))
     plan = _teams_plan(scenario, fleet, method, planned[: len(sectors)])
     if whole is None:
@@ -194,23 +130,42 @@ def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
         bound = mission_lower_bound(
             scenario, fleet.uavs[whole.uavs[0]], fleet.ugvs[0]
         )
-        if bound.bound >= plan.mission_time or _left(deadline) <= 0:
-            # No plan of that one pair can be faster, or the budget is
-            # spent (as in ``best``: the candidates so far are the answer).
+        if bound.bound >= plan.mission_time or _left(deadline) < floor:
+            # No plan of that one pair can be faster, or too little time
+            # is left to plan it (as in ``best``: with the budget spent,
+            # the candidates so far are the answer).
             return plan
-        planned.append(_plan_team(scenario, fleet, whole, *job, deadline))
+        planned.append(_whole_pair(scenario, fleet, whole, *job, deadline))
+    if planned[-1] is None:
+        return plan  # the one-pair plan found no mission in its time
     one = _teams_plan(scenario, fleet, method, planned[len(sectors) :])
     return one if one.mission_time < plan.mission_time - 1e-9 else plan
 
 
-def _team_job(team, scenario, fleet, method, plan_one, plan_args, until):
-    """One team's plan in a process of its own, by ``until`` (a
-    ``time.time`` value), its paper missions shared within it."""
-    deadline = time.perf_counter() + (until - time.time())
+def _team_job(team, whole, scenario, fleet, method, plan_one, *rest):
+    """One team's plan in a process of its own, its paper missions shared
+    within it: ``rest`` is (plan_args, until, floor), the plan due by
+    ``until`` (a ``time.time`` value) but given ``floor`` seconds at least;
+    the ``whole``-scenario pair's is speculative (``_whole_pair``)."""
+    plan_args, until, floor = rest
+    deadline = time.perf_counter() + max(until - time.time(), floor)
+    plan_team = _whole_pair if whole else _plan_team
     with shared_paper_plans():
+        return plan_team(
+            scenario, fleet, team, method, plan_one, plan_args, deadline
+        )
+
+
+def _whole_pair(scenario, fleet, team, method, plan_one, plan_args, deadline):
+    """The whole-scenario pair's team plan (``_plan_team``), or ``None``
+    where its time ran out before a tour was found: that plan is only
+    weighed against the sectors', which stand."""
+    try:
         return _plan_team(
             scenario, fleet, team, method, plan_one, plan_args, deadline
         )
+    except (InfeasibleError, InputError):
+        return None
 
 
 def _left(deadline: float) -> float:
@@ -265,7 +220,7 @@ def _plan_team(
     # options for all, so that the squad finds the lead's paper mission.
     plan_args = _within(plan_args, _left(deadline))
     ids = team.points
-    sub = _sub_scenario(scenario, ids)
+    sub = sub_scenario(scenario, ids)
     ugv = fleet.ugvs[team.ugv]
     if not team.uavs:
         one = plan_one(
@@ -343,7 +298,7 @@ def _helped_once(
     sub, fleet, team, lead, helpers, share, plan_one, plan_args, ids
 ):
     rest = [j for j in range(sub.n_points) if j not in set(share)]
-    far = _sub_scenario(sub, rest)
+    far = sub_scenario(sub, rest)
     ugv = fleet.ugvs[team.ugv]
     one = plan_one(far, "best", uav=fleet.uavs[lead], ugv=ugv, **plan_args)
     legs, record, stops, road = _from_one(
