@@ -25,7 +25,8 @@ UAVs as a team.
    the team; with several, the sector teams are weighed against that
    plan (the UAV of most range on the first UGV, every other vehicle at
    home), which costs one more one-UAV plan of the whole scenario unless
-   that pair's lower bound already exceeds the sectors' mission.
+   that pair's lower bound already exceeds the sectors' mission (so where
+   the time limit cuts that plan short, below, this can fail).
 
 With ``options.workers != 1`` the teams of several UGVs, and that one-pair
 plan (speculatively: it is kept only where it is shorter, which its bound
