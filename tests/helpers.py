@@ -15,6 +15,16 @@ from uavugv import Fleet, FleetPlan, RoadNetwork, Scenario, verify
 #: (.ci/run sets it where they are). Tests that read them skip when it is
 #: not set or they are absent.
 PEER = Path(os.environ.get("UAVUGV_PEER_SCENARIOS") or "/nonexistent")
+#: Time limits that never bind, for tests that compare plans: the plan
+#: then follows the counted budgets only (solutions, evaluations, legs
+#: weighed), the same on every machine. With the defaults (a 10 s tour
+#: cap, 2 s per sortie, 120 s in all) a machine a few times slower than
+#: the one the defaults were set on stops on a clock, and plans differ.
+UNBOUND = {
+    "time_limit": 3600.0,
+    "tour_time_limit": 600.0,
+    "sortie_time_limit": 600.0,
+}
 #: Fields of a plan file that hold wall times, which vary between runs.
 TIMINGS = frozenset({"seconds", "compute_time"})
 

@@ -5,7 +5,7 @@ validity for every way is tested in test_pairs.py."""
 
 from __future__ import annotations
 
-from helpers import shared_fleet_plan
+from helpers import UNBOUND, shared_fleet_plan
 
 import uavugv
 from uavugv import UAV
@@ -18,7 +18,7 @@ def test_blocks_share_the_flights_and_the_standing():
     the UGV stands less than in the one UAV's own mission: the two charge
     side by side."""
     scenario = uavugv.free_scenario("small", 20, seed=5)
-    budget = {"time_limit": 60, "rendezvous_max_evals": 3000}
+    budget = {**UNBOUND, "rendezvous_max_evals": 3000}
     fast = UAV().replace(recharge=uavugv.RechargeModel(power=2 * 311.0))
     planned = uavugv.plan(scenario, "best", uav=fast, **budget)
     one = uavugv.plan(scenario, "best", **budget)
@@ -45,7 +45,7 @@ def test_best_for_two_uavs_and_two_chargers_weighs_the_fast_charged_mission():
     from uavugv.planners.options import PlannerOptions
 
     scenario = uavugv.free_scenario("small", 20, seed=5)
-    budget = {"time_limit": 60, "rendezvous_max_evals": 3000}
+    budget = {**UNBOUND, "rendezvous_max_evals": 3000}
     fast = UAV().replace(recharge=uavugv.RechargeModel(power=2 * 311.0))
     options = PlannerOptions().with_overrides(**budget)
     virtual = _team_plan(

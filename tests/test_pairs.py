@@ -8,7 +8,7 @@ import itertools
 
 import numpy as np
 import pytest
-from helpers import shared_fleet_plan
+from helpers import UNBOUND, shared_fleet_plan
 
 import uavugv
 from uavugv import UAV
@@ -121,7 +121,7 @@ def test_best_for_two_uavs_is_at_least_as_fast_as_their_shared_mission():
     (a time limit that does not bind, so the fleet's one-UAV plan is the
     same plan; a tenth of the meet-anywhere search's evaluations)."""
     scenario = uavugv.free_scenario("small", 20, seed=5)
-    budget = {"time_limit": 60, "rendezvous_max_evals": 3000}
+    budget = {**UNBOUND, "rendezvous_max_evals": 3000}
     single = uavugv.plan(scenario, "best", **budget)
     together = shared_fleet_plan(single, fly_together, 2, 2)
     pair = uavugv.plan(scenario, "best", uavs=2, chargers=2, **budget)

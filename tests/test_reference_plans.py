@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from helpers import differences, without_timings
+from helpers import UNBOUND, differences, without_timings
 
 import uavugv
 from uavugv import UAV, InfeasibleError, RechargeModel, read_scenario
@@ -28,7 +28,9 @@ RECHARGES = ("rate", "constant")
 def _plan(scenario_name: str, recharge: str, method: str):
     scenario = read_scenario(HERE / f"scenario-{scenario_name}.json")
     uav = UAV(recharge=RechargeModel(recharge))
-    return uavugv.plan(scenario, method, uav=uav, time_limit=60)
+    # Limits that never bind: the references hold what the counted
+    # budgets give, on any machine.
+    return uavugv.plan(scenario, method, uav=uav, **UNBOUND)
 
 
 CASES = [

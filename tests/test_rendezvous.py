@@ -141,8 +141,10 @@ def test_plans_verify_and_beat_leapfrog(suite, scale, index):
 def test_same_input_same_plan():
     """Two runs give the same legs (the search is a count, not a clock)."""
     s = make_scenario("road", "small", 4)
-    a = rendezvous(s, UAV(), UGV(), time_limit=60)
-    b = rendezvous(s, UAV(), UGV(), time_limit=60)
+    # Limits that never bind (``helpers.UNBOUND``): the counts decide.
+    tour = TourOptions(time_limit=600.0)
+    a = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour)
+    b = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour)
     assert a.uav_legs == b.uav_legs and a.ugv_legs == b.ugv_legs
 
 

@@ -72,3 +72,31 @@ def test_a_hard_cover_ends_on_its_work_not_the_clock():
     assert not runs[0].optimal
     assert all(r.alternatives == runs[0].alternatives for r in runs)
     assert cover[:, list(runs[0].stops)].any(axis=1).all()
+
+
+def test_a_cover_stopped_before_its_first_set_is_the_greedy_one(
+    monkeypatch,
+):
+    """CP-SAT stopped by its limits before any cover (as a slow machine
+    with a budget of a second saw): the greedy cover stands in, named as
+    such, and still covers every point (it once ended the plan with an
+    error)."""
+    from ortools.sat.python import cp_model
+
+    class Stopped(cp_model.CpSolver):
+        """A solver whose limits end it before its first solution."""
+
+        def Solve(self, model, *args, **kwargs):
+            return cp_model.UNKNOWN
+
+        @property
+        def deterministic_time(self) -> float:
+            return 0.0
+
+    monkeypatch.setattr(cp_model, "CpSolver", Stopped)
+    cover = random_cover(3, n=120, radius=0.15)
+    result = cpsat_set_cover(cover)
+    greedy = greedy_set_cover(cover)
+    assert result.method == "greedy" and not result.optimal
+    assert result.stops == greedy.stops
+    assert cover[:, list(result.stops)].any(axis=1).all()

@@ -6,7 +6,7 @@ from __future__ import annotations
 import time
 
 import pytest
-from helpers import assert_valid, without_timings
+from helpers import UNBOUND, assert_valid, without_timings
 
 from uavugv import free_scenario, plan, road_scenario
 from uavugv.errors import InfeasibleError
@@ -17,11 +17,7 @@ from uavugv.solvers.bounds import fleet_lower_bound, mission_lower_bound
 
 # A tenth of the meet-anywhere search's evaluations: the properties
 # tested hold for any budget, and no time limit binds.
-FAST = {
-    "time_limit": 20.0,
-    "sortie_time_limit": 0.5,
-    "rendezvous_max_evals": 3000,
-}
+FAST = {**UNBOUND, "rendezvous_max_evals": 3000}
 
 
 @pytest.fixture(scope="module")
@@ -120,11 +116,8 @@ def test_teams_planned_in_processes_are_the_serial_plans(scenario):
     """Two UGVs' teams and the one-pair plan ``best`` weighs against them,
     planned in spawned processes: the same plan file as one after
     another (each team's budgets are counts, not seconds)."""
-    # One after another, each team has a share of the time limit: a
-    # limit so long that no share binds.
-    slow = {**FAST, "time_limit": 90.0}
-    serial = plan(scenario, "best", uavs=2, ugvs=2, workers=1, **slow)
-    spread = plan(scenario, "best", uavs=2, ugvs=2, workers=3, **slow)
+    serial = plan(scenario, "best", uavs=2, ugvs=2, workers=1, **FAST)
+    spread = plan(scenario, "best", uavs=2, ugvs=2, workers=3, **FAST)
     assert_valid(spread)
     assert without_timings(spread.to_dict()) == without_timings(
         serial.to_dict()
@@ -142,7 +135,10 @@ def test_teams_one_after_another_keep_to_the_time_limit(scenario):
         calls.append((time.perf_counter(), options.time_limit))
         return plan(sub, method, uav=uav, ugv=ugv, options=options)
 
-    options = PlannerOptions().with_overrides(**FAST, workers=1)
+    # A limit short enough for the shares to matter (the property holds
+    # whether or not it binds).
+    short = {**FAST, "time_limit": 20.0}
+    options = PlannerOptions().with_overrides(**short, workers=1)
     deadline = time.perf_counter() + options.time_limit
     p = teams_module.plan_fleet(
         scenario, Fleet.of(2, 2), "best", timed, options=options
@@ -153,7 +149,8 @@ def test_teams_one_after_another_keep_to_the_time_limit(scenario):
     # an equal share among the two sectors and the one-pair plan).
     floor = options.time_limit / 6
     for start, given in calls:
-        assert given <= max(floor, deadline - start) + 1e-6
+        # A millisecond for the clock between a team's cap and its call.
+        assert given <= max(floor, deadline - start) + 1e-3
     # The first team had a share, not the whole limit.
     assert calls[0][1] < options.time_limit * 0.75
 

@@ -16,7 +16,7 @@ CoverResult``:
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from ortools.sat.python import cp_model
@@ -151,6 +151,9 @@ def cpsat_set_cover(
         unit, about half a second of this machine's wall time each).
         Default 20. This, not the wall time, is what normally ends a
         hard cover, so that the sets found do not depend on the load.
+        Where either limit stops CP-SAT before it finds any cover, the
+        result is the greedy cover (:func:`greedy_set_cover`, its
+        ``method`` ``"greedy"``).
     max_solutions
         How many minimum sets to list at most. Default 10.
     """
@@ -196,12 +199,12 @@ def cpsat_set_cover(
 
     status, best = solve()
     if best is None:
-        # Cannot happen for a valid cover matrix (every point has a
-        # covering site), but a time limit can stop the solver first.
-        raise InfeasibleError(
-            "CP-SAT found no stop set within its work or time limit: "
-            "raise cover.work_limit"
-        )
+        # A valid cover matrix always has a cover (every point has a
+        # covering site), but a limit can stop the solver before its
+        # first: the greedy cover stands in, as it says (method, not
+        # optimal), rather than no plan at all.
+        greedy = greedy_set_cover(cover)
+        return replace(greedy, seconds=time.perf_counter() - start)
     optimal = status == cp_model.OPTIMAL
     found = [best]
     complete = False
