@@ -35,8 +35,11 @@ would not have ruled out), are planned at once, a spawned process each
 unless the time limit cuts a team short. One after another (the default),
 each team gets an equal share of the time left, the one-pair plan counted
 as a team still to come (it gets what the sectors left, and is skipped
-once the budget is spent); at once, each gets what is left. Either way
-the fleet's plan keeps to ``options.time_limit``.
+when less than half an equal share is left); at once, a team queued
+behind the others gets what is left. However late a team starts, it gets
+half an equal share at least (a plan cut to nothing finds no tour), so
+the fleet's plan keeps to ``options.time_limit`` unless a team overruns
+its own.
 """
 
 from __future__ import annotations
