@@ -29,7 +29,7 @@ So the estimate is ``ugv-only - 2 (2 D* / v_g) + F / rho`` when both arms
 reach farther than ``D*`` beyond where the UGV must go anyway. It assumes
 arms so far apart that no flight serves two of them, and the depot too
 far for a recharge there mid-mission: true of the large scenarios (arms
-13-25 km, trunk 5-7 km), not of every smaller one, where ``best`` beats
+13-25 km, trunk 5-19 km), not of every smaller one, where ``best`` beats
 the estimate by flying from one arm to the other.
 """
 
