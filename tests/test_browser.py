@@ -19,6 +19,23 @@ def pixels_near(image: np.ndarray, rgb, tol: float = 45.0) -> int:
     return int((np.linalg.norm(diff, axis=-1) < tol).sum())
 
 
+def screen_once_drawn(page, path, drawn, seconds: float = 120.0):
+    """The page's screenshot once ``drawn(image)`` holds, or the last one
+    after ``seconds``: software rendering on a slow machine can take far
+    longer than the first few seconds to draw the scene."""
+    import time
+
+    import matplotlib.image as mpimg
+
+    end = time.monotonic() + seconds
+    while True:
+        page.screenshot(path=str(path))
+        image = (mpimg.imread(path) * 255).astype(np.uint8)
+        if drawn(image) or time.monotonic() > end:
+            return image
+        page.wait_for_timeout(2000)
+
+
 @pytest.mark.skipif(
     CHROMIUM is None and not os.environ.get("CI"),
     reason="no chromium here (.ci/run installs it)",
@@ -27,7 +44,6 @@ def test_routes_are_drawn_in_the_browser(tmp_path):
     """The UGV route (orange) and UAV flights (blue) appear on screen."""
     assert CHROMIUM, "chromium is missing: .ci/run should have installed it"
     playwright = pytest.importorskip("playwright.sync_api")
-    import matplotlib.image as mpimg
 
     p = plan(free_scenario("small", 15, seed=1), "paper-greedy")
     page_path = export_html(p, tmp_path / "mission.html", frames=20)
@@ -48,11 +64,16 @@ def test_routes_are_drawn_in_the_browser(tmp_path):
             page = browser.new_page(viewport={"width": 1000, "height": 700})
             page.goto(page_path.as_uri())
             page.wait_for_selector("canvas", timeout=60_000)
-            page.wait_for_timeout(5000)
-            page.screenshot(path=str(shot))
+            image = screen_once_drawn(
+                page,
+                shot,
+                lambda im: (
+                    pixels_near(im[170:650], UGV_RGB) > 300
+                    and pixels_near(im[170:650], UAV_RGB) > 300
+                ),
+            )
         finally:
             browser.close()
-    image = (mpimg.imread(shot) * 255).astype(np.uint8)
     scene = image[170:650]  # below the browser's notices, above the player
     assert pixels_near(scene, UGV_RGB) > 300, "no UGV route on screen"
     assert pixels_near(scene, UAV_RGB) > 300, "no UAV flights on screen"
@@ -90,7 +111,6 @@ def test_the_3d_view_frames_every_point(tmp_path, where):
     the depot (its dark box is drawn where the camera model puts it)."""
     assert CHROMIUM, "chromium is missing: .ci/run should have installed it"
     playwright = pytest.importorskip("playwright.sync_api")
-    import matplotlib.image as mpimg
 
     from uavugv import UAV, road_scenario
     from uavugv.views.scene3d import frame_scene, local_server
@@ -125,6 +145,12 @@ def test_the_3d_view_frames_every_point(tmp_path, where):
     ).all()
     page_path = export_html(p, tmp_path / "mission.html", frames=5)
     shot = tmp_path / "frame.png"
+    dx, dy = screen[-1].round().astype(int)
+
+    def has_depot(image) -> bool:
+        around = image[max(dy - 40, 0) : dy + 40, max(dx - 40, 0) : dx + 40]
+        return pixels_near(around, (20, 20, 20), tol=40) > 3
+
     with playwright.sync_playwright() as pw:
         browser = pw.chromium.launch(
             executable_path=CHROMIUM,
@@ -138,14 +164,10 @@ def test_the_3d_view_frames_every_point(tmp_path, where):
             )
             page.goto(page_path.as_uri())
             page.wait_for_selector("canvas", timeout=60_000)
-            page.wait_for_timeout(5000)
-            page.screenshot(path=str(shot))
+            image = screen_once_drawn(page, shot, has_depot)
         finally:
             browser.close()
-    image = (mpimg.imread(shot) * 255).astype(np.uint8)
-    dx, dy = screen[-1].round().astype(int)
-    around = image[max(dy - 40, 0) : dy + 40, max(dx - 40, 0) : dx + 40]
-    assert pixels_near(around, (20, 20, 20), tol=40) > 3, "no depot there"
+    assert has_depot(image), "no depot there"
 
 
 @pytest.mark.skipif(
