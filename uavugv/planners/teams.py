@@ -36,7 +36,8 @@ unless the time limit cuts a team short. One after another (the default),
 each team gets an equal share of the time left, the one-pair plan counted
 as a team still to come (it gets what the sectors left, and is skipped
 when less than half an equal share is left); at once, a team queued
-behind the others gets what is left. However late a team starts, it gets
+behind the others gets what is left (the one-pair plan, skipped as
+above). However late a sector's team starts, it gets
 half an equal share at least (a plan cut to nothing finds no tour), so
 the fleet's plan keeps to ``options.time_limit`` unless a team overruns
 its own.
@@ -150,8 +151,11 @@ def _team_job(team, whole, scenario, fleet, method, plan_one, *rest):
     """One team's plan in a process of its own, its paper missions shared
     within it: ``rest`` is (plan_args, until, floor), the plan due by
     ``until`` (a ``time.time`` value) but given ``floor`` seconds at least;
-    the ``whole``-scenario pair's is speculative (``_whole_pair``)."""
+    the ``whole``-scenario pair's is speculative (``_whole_pair``), and
+    skipped (``None``) if it starts with less than ``floor`` left."""
     plan_args, until, floor = rest
+    if whole and until - time.time() < floor:
+        return None  # queued too long: skipped, as one after another
     deadline = time.perf_counter() + max(until - time.time(), floor)
     plan_team = _whole_pair if whole else _plan_team
     with shared_paper_plans():
