@@ -229,7 +229,9 @@ def test_sliders_notebook_in_jupyterlab(tmp_path):
                 page.wait_for_timeout(2000)
                 page.get_by_role("menuitem", name="Run", exact=True).click()
                 page.get_by_text("Run All Cells", exact=True).click()
-                page.wait_for_selector(".widget-slider", timeout=120_000)
+                # The kernel runs the notebook first: minutes on a slow,
+                # loaded machine.
+                page.wait_for_selector(".widget-slider", timeout=300_000)
                 # Wait for the last cell (the 3D view) to be done.
                 page.wait_for_function(
                     "() => document.querySelectorAll("
