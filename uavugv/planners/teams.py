@@ -154,9 +154,10 @@ def _team_job(team, whole, scenario, fleet, method, plan_one, *rest):
     the ``whole``-scenario pair's is speculative (``_whole_pair``), and
     skipped (``None``) if it starts with less than ``floor`` left."""
     plan_args, until, floor = rest
-    if whole and until - time.time() < floor:
+    left = until - time.time()
+    if whole and left < floor:
         return None  # queued too long: skipped, as one after another
-    deadline = time.perf_counter() + max(until - time.time(), floor)
+    deadline = time.perf_counter() + max(left, floor)
     plan_team = _whole_pair if whole else _plan_team
     with shared_paper_plans():
         return plan_team(
