@@ -19,6 +19,22 @@ def pixels_near(image: np.ndarray, rgb, tol: float = 45.0) -> int:
     return int((np.linalg.norm(diff, axis=-1) < tol).sum())
 
 
+def pixels_tinted(
+    image: np.ndarray, rgb, min_share: float = 0.4, tol: float = 25.0
+) -> int:
+    """Pixels of ``rgb`` blended over the white page, at least
+    ``min_share`` of it: viser lowers its resolution when frames render
+    slowly (software WebGL on a loaded machine), which blurs a 2-pixel line
+    into paler pixels that a plain colour distance no longer counts."""
+    p = image[..., :3].astype(float) - 255.0
+    d = np.asarray(rgb, dtype=float) - 255.0
+    share = (p @ d) / (d @ d)
+    off_line = np.linalg.norm(p - share[..., None] * d, axis=-1)
+    return int(
+        ((share >= min_share) & (share <= 1.2) & (off_line < tol)).sum()
+    )
+
+
 def screen_once_drawn(page, path, drawn, seconds: float = 120.0):
     """The page's screenshot once ``drawn(image)`` holds, or the last one
     after ``seconds``: software rendering on a slow machine can take far
@@ -68,15 +84,15 @@ def test_routes_are_drawn_in_the_browser(tmp_path):
                 page,
                 shot,
                 lambda im: (
-                    pixels_near(im[170:650], UGV_RGB) > 300
-                    and pixels_near(im[170:650], UAV_RGB) > 300
+                    pixels_tinted(im[170:650], UGV_RGB) > 300
+                    and pixels_tinted(im[170:650], UAV_RGB) > 300
                 ),
             )
         finally:
             browser.close()
     scene = image[170:650]  # below the browser's notices, above the player
-    assert pixels_near(scene, UGV_RGB) > 300, "no UGV route on screen"
-    assert pixels_near(scene, UAV_RGB) > 300, "no UAV flights on screen"
+    assert pixels_tinted(scene, UGV_RGB) > 300, "no UGV route on screen"
+    assert pixels_tinted(scene, UAV_RGB) > 300, "no UAV flights on screen"
     white = (scene[..., :3] > 245).all(axis=-1).mean()
     assert white < 0.97, "the page is blank"
 
