@@ -1,5 +1,6 @@
 """The written 3D page, opened in a real headless browser, shows routes."""
 
+import contextlib
 import os
 import shutil
 
@@ -242,12 +243,17 @@ def test_sliders_notebook_in_jupyterlab(tmp_path):
                     f"?token={token}"
                 )
                 page.wait_for_selector(".jp-Notebook", timeout=90_000)
-                page.wait_for_timeout(2000)
-                page.get_by_role("menuitem", name="Run", exact=True).click()
-                page.get_by_text("Run All Cells", exact=True).click()
+                _run_all_cells(page)
                 # The kernel runs the notebook first: minutes on a slow,
                 # loaded machine.
-                page.wait_for_selector(".widget-slider", timeout=300_000)
+                try:
+                    page.wait_for_selector(".widget-slider", timeout=480_000)
+                except Exception:
+                    page.screenshot(path=str(tmp_path / "no-slider.png"))
+                    raise AssertionError(
+                        "no slider after 8 min; the page said: "
+                        + page.inner_text("body")[-1500:]
+                    ) from None
                 # Wait for the last cell (the 3D view) to be done.
                 page.wait_for_function(
                     "() => document.querySelectorAll("
@@ -289,6 +295,29 @@ def test_sliders_notebook_in_jupyterlab(tmp_path):
     )
     assert after["mission"] != before["mission"]
     assert after["figure"] != before["figure"], "the figure did not follow"
+
+
+def _run_all_cells(page) -> None:
+    """Run every cell once the kernel is idle, again if no cell started
+    within 90 s (a click while JupyterLab was still starting the kernel
+    was seen to do nothing)."""
+    started = (
+        "() => [...document.querySelectorAll('.jp-InputPrompt')]"
+        ".some(e => /\\[[0-9*]+\\]/.test(e.textContent))"
+    )
+    idle = "() => document.body.innerText.includes('| Idle')"
+    for attempt in range(3):
+        # The status bar may word it otherwise: then run anyway.
+        with contextlib.suppress(Exception):
+            page.wait_for_function(idle, timeout=120_000)
+        page.get_by_role("menuitem", name="Run", exact=True).click()
+        page.get_by_text("Run All Cells", exact=True).click()
+        try:
+            page.wait_for_function(started, timeout=90_000)
+            return
+        except Exception:
+            if attempt == 2:
+                raise
 
 
 def _widget_state(page) -> dict:
