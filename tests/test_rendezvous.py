@@ -25,6 +25,7 @@ from uavugv.planners.meetings import (
 )
 from uavugv.planners.options import RendezvousOptions, TourOptions
 from uavugv.planners.rendezvous import (
+    _REMEMBER,
     _moves_at,
     _Search,
     build,
@@ -223,6 +224,36 @@ def test_the_work_budget_counts_the_legs_weighed():
     search = _Search(ctx, math.inf)
     search.descend(sol, found, sol.order)
     assert search.evals == 1 and ctx.work > before
+
+
+def test_remembered_rejections_give_the_same_search(monkeypatch):
+    """The search remembers the moves it found no shorter (``_improves``):
+    with and without that memory it takes the same steps (same tour, same
+    mission, the budget's evaluations and work run down alike), and with
+    it the split runs fewer times."""
+    import uavugv.planners.rendezvous as rv
+
+    s = make_scenario("free", "small", 2)
+    calls = []
+    real = rv.evaluate
+
+    def counted(*args, **kwargs):
+        calls.append(1)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(rv, "evaluate", counted)
+    runs = []
+    for remember in (0, _REMEMBER):
+        monkeypatch.setattr(rv, "_REMEMBER", remember)
+        ctx = Context(s, UAV(), UGV(), RendezvousOptions(max_evals=4000))
+        sol = next(starts(ctx, TourOptions(), 5))
+        found = evaluate(ctx, sol)
+        calls.clear()
+        best, best_found = improve(ctx, sol, found, deadline=math.inf)
+        runs.append((best, best_found[0], ctx.work, len(calls)))
+    (sol0, cost0, work0, splits0), (sol1, cost1, work1, splits1) = runs
+    assert sol0 == sol1 and cost0 == cost1 and work0 == work1
+    assert splits1 < splits0
 
 
 def test_a_warm_tour_that_repeats_a_point_is_taken_once():

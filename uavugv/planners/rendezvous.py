@@ -170,7 +170,9 @@ def improve(
     says it costs least (``_Search.recreate``), descends again from
     the points it touched, and keeps the result if it is shorter. The
     rounds draw from a ``random.Random(seed)``, so a seed and a budget
-    give one plan.
+    give one plan. A move tried again from the same solution is answered
+    from memory (``_Search._improves``), its evaluation and work still
+    counted, so the plan is the one the budget gives, only sooner.
     """
     search = _Search(ctx, deadline)
     sol, found = search.descend(sol, found, sol.order)
@@ -196,6 +198,8 @@ class _Search:
         self.budget = opts.max_evals
         self.work_until = ctx.work + opts.max_work
         self.evals = 0
+        #: Moves found no shorter, by (move, solution): the work each cost.
+        self.rejected: dict[tuple[Solution, Solution], int] = {}
         d = ctx.flown[1:, 1:]
         ranked = np.argsort(d, axis=1, kind="stable")
         self.near = ranked[:, 1 : opts.neighbours + 1].tolist()
@@ -216,6 +220,34 @@ class _Search:
         self.evals += 1
         return evaluate(self.ctx, cand, base, full=False)
 
+    def _improves(self, cand: Solution, sol: Solution, found):
+        """``cand``'s cost if it is shorter than ``sol`` (whose result is
+        ``found``), else ``None``; counted against the budget.
+
+        A rejected move is remembered with the work it cost: the cost of a
+        candidate against a base is a function of the two solutions alone
+        (the base's labels are a function of its entries), so when the
+        search comes back to the same solution and tries the same move
+        (on small tours, most of the moves it tries), the answer and the
+        work are known without running the split again, and the budget
+        runs down exactly as if it had run: the same plan, sooner.
+        """
+        key = (cand, sol)
+        work = self.rejected.get(key) if _REMEMBER else None
+        if work is not None:
+            self.evals += 1
+            self.ctx.work += work
+            return None
+        before = self.ctx.work
+        trial = self._evaluate(cand, found)
+        if trial is not None and trial[0] < found[0] - 1e-6:
+            return trial
+        if _REMEMBER:
+            if len(self.rejected) >= _REMEMBER:
+                self.rejected.clear()
+            self.rejected[key] = self.ctx.work - before
+        return None
+
     def _complete(self, cand: Solution, found, base):
         """``found`` with its legs and labels: the split again, reusing
         ``base``, if the shortcut left them out."""
@@ -235,8 +267,8 @@ class _Search:
             queued.discard(p)
             i = sol.order.index(p)
             for cand in _moves_at(sol, i, self.near, can_drive):
-                trial = self._evaluate(cand, found)
-                if trial is not None and trial[0] < found[0] - 1e-6:
+                trial = self._improves(cand, sol, found)
+                if trial is not None:
                     sol, found = cand, self._complete(cand, trial, found)
                     k = sol.order.index(p)
                     around = sol.order[max(0, k - 2) : k + 3]
@@ -300,6 +332,12 @@ class _Search:
             order, driven = list(sol.order), sol.driven
         return sol, base, removed
 
+
+#: Rejected moves the search remembers at most, then it forgets them all
+#: and starts again: never more than the evaluations (``max_evals``, 30000
+#: by default: some 100 MB on a 100-point tour), a cap for larger budgets;
+#: 0 remembers none.
+_REMEMBER = 200_000
 
 #: Steps of the polish of the meeting places in free terrain, m, largest
 #: first, and the directions tried at each (evenly spaced); on a road, the
