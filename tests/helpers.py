@@ -25,6 +25,11 @@ UNBOUND = {
     "tour_time_limit": 600.0,
     "sortie_time_limit": 600.0,
 }
+#: A shorter meet-anywhere search (a fifth of the default evaluations),
+#: for tests of properties that hold whatever the budget (best never
+#: worse than its candidates, a seed giving one plan): the defaults are
+#: the reference plans' to check.
+SHORT_SEARCH = {"rendezvous_max_evals": 6000}
 #: Fields of a plan file that hold wall times, which vary between runs.
 TIMINGS = frozenset({"seconds", "compute_time"})
 

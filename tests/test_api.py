@@ -4,7 +4,7 @@ handled."""
 
 import numpy as np
 import pytest
-from helpers import assert_valid
+from helpers import SHORT_SEARCH, assert_valid
 
 from uavugv import (
     METHODS,
@@ -129,7 +129,7 @@ def test_unknown_method_and_option():
 def test_best_is_never_worse(suite, scale, index):
     """best <= ugv-only (where feasible) and <= paper-cp; plans verify."""
     s = make_scenario(suite, scale, index)
-    best = plan(s, "best")
+    best = plan(s, "best", **SHORT_SEARCH)
     assert_valid(best)
     cp = plan(s, "paper-cp")
     assert best.mission_time <= cp.mission_time + 1e-6

@@ -4,7 +4,7 @@ import json
 
 import numpy as np
 import pytest
-from helpers import UNBOUND, assert_valid, without_timings
+from helpers import SHORT_SEARCH, UNBOUND, assert_valid, without_timings
 
 from uavugv import InputError, Scenario, plan
 from uavugv.cli import main
@@ -47,8 +47,9 @@ def test_wrong_types_are_one_line_errors(tmp_path, content, message):
 def test_best_is_deterministic():
     """The same scenario and parameters give the same best plan."""
     s = free_scenario("small", 15, seed=9)
-    a = without_timings(plan(s, "best", **UNBOUND).to_dict())
-    b = without_timings(plan(s, "best", **UNBOUND).to_dict())
+    options = {**UNBOUND, **SHORT_SEARCH}
+    a = without_timings(plan(s, "best", **options).to_dict())
+    b = without_timings(plan(s, "best", **options).to_dict())
     assert a == b
 
 

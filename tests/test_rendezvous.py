@@ -144,8 +144,11 @@ def test_same_input_same_plan():
     s = make_scenario("road", "small", 4)
     # Limits that never bind (``helpers.UNBOUND``): the counts decide.
     tour = TourOptions(time_limit=600.0)
-    a = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour)
-    b = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour)
+    # A fifth of the default evaluations (``helpers.SHORT_SEARCH``): the
+    # rounds of ruin and recreate that draw from the seed are among them.
+    opts = RendezvousOptions(max_evals=6000)
+    a = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour, options=opts)
+    b = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour, options=opts)
     assert a.uav_legs == b.uav_legs and a.ugv_legs == b.ugv_legs
 
 
