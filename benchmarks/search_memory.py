@@ -38,31 +38,16 @@ def count(suite: str, scale: str, index: int = 1) -> dict:
     ctx = Context(s, UAV(), UGV(), RendezvousOptions())
     sol = next(rv.starts(ctx, TourOptions(time_limit=600.0), 5))
     found = evaluate(ctx, sol)
-    splits, searches = 0, []
-    real_evaluate, real_init = rv.evaluate, rv._Search.__init__  # noqa: SLF001
-
-    def counted(*args, **kwargs):
-        nonlocal splits
-        splits += 1
-        return real_evaluate(*args, **kwargs)
-
-    def kept(self, *args, **kwargs):
-        real_init(self, *args, **kwargs)
-        searches.append(self)
-
-    rv.evaluate, rv._Search.__init__ = counted, kept  # noqa: SLF001
-    try:
-        start = time.perf_counter()
-        _, best = rv.improve(ctx, sol, found, deadline=math.inf)
-        seconds = time.perf_counter() - start
-    finally:
-        rv.evaluate, rv._Search.__init__ = real_evaluate, real_init  # noqa: SLF001
+    splits = ctx.splits
+    start = time.perf_counter()
+    _, best = rv.improve(ctx, sol, found, deadline=math.inf)
+    seconds = time.perf_counter() - start
     return {
         "suite": suite,
         "scale": scale,
         "points": s.n_points,
-        "evaluations": searches[0].evals,
-        "splits": splits,
+        "evaluations": ctx.evaluations,
+        "splits": ctx.splits - splits,
         "seconds": seconds,
         "mission_min": best[0] / 60,
     }

@@ -169,7 +169,7 @@ def test_ruin_and_recreate_keeps_every_point_and_never_loses(suite, index):
     sol = next(starts(ctx, TourOptions(), 5))
     found = evaluate(ctx, sol)
     search = _Search(ctx, math.inf)
-    search.budget = math.inf  # the rounds below are counted here
+    search.evals_until = math.inf  # the rounds below are counted here
     local, local_found = search.descend(sol, found, sol.order)
     rng = random.Random(3)
     for _ in range(4):
@@ -224,9 +224,10 @@ def test_the_work_budget_counts_the_legs_weighed():
     found = evaluate(ctx, sol)
     before = ctx.work
     assert before > 0
+    evaluations = ctx.evaluations
     search = _Search(ctx, math.inf)
     search.descend(sol, found, sol.order)
-    assert search.evals == 1 and ctx.work > before
+    assert ctx.evaluations == evaluations + 1 and ctx.work > before
 
 
 def test_remembered_rejections_give_the_same_search(monkeypatch):
@@ -237,26 +238,23 @@ def test_remembered_rejections_give_the_same_search(monkeypatch):
     import uavugv.planners.rendezvous as rv
 
     s = make_scenario("free", "small", 2)
-    calls = []
-    real = rv.evaluate
-
-    def counted(*args, **kwargs):
-        calls.append(1)
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(rv, "evaluate", counted)
     runs = []
     for remember in (0, _REMEMBER):
         monkeypatch.setattr(rv, "_REMEMBER", remember)
         ctx = Context(s, UAV(), UGV(), RendezvousOptions(max_evals=4000))
         sol = next(starts(ctx, TourOptions(), 5))
         found = evaluate(ctx, sol)
-        calls.clear()
+        splits = ctx.splits
         best, best_found = improve(ctx, sol, found, deadline=math.inf)
-        runs.append((best, best_found[0], ctx.work, len(calls)))
-    (sol0, cost0, work0, splits0), (sol1, cost1, work1, splits1) = runs
-    assert sol0 == sol1 and cost0 == cost1 and work0 == work1
-    assert splits1 < splits0
+        counts = (ctx.evaluations, ctx.work, ctx.splits - splits)
+        runs.append((best, best_found[0], *counts))
+    (sol0, cost0, evals0, work0, splits0) = runs[0]
+    (sol1, cost1, evals1, work1, splits1) = runs[1]
+    assert sol0 == sol1 and cost0 == cost1
+    assert evals0 == evals1 == 4000 and work0 == work1
+    # Without the memory every evaluation runs the split (and a few more
+    # complete an improvement's legs); with it, fewer than evaluations.
+    assert splits0 >= evals0 > splits1
 
 
 def test_a_warm_tour_that_repeats_a_point_is_taken_once():

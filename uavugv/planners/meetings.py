@@ -14,7 +14,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cached_property
-from typing import NamedTuple
 
 import numpy as np
 
@@ -24,6 +23,7 @@ from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
 from .leapfrog import FLIGHT_MARGIN, prune_labels
 from .options import RendezvousOptions
+from .reuse import reuse, settled
 
 #: Entry kinds: a point the UAV flies over, a point the UGV drives to, a
 #: place where they may only meet.
@@ -104,7 +104,8 @@ class Context:
         self.scenario = scenario
         self.ground = Ground.of(scenario)
         self.uav, self.ugv, self.options = uav, ugv, options
-        self.road = self.ground.distances.tolist()
+        # Column j of the UGV's road distances, as lists (``split``).
+        self.road_into = self.ground.distances.T.tolist()
         # Row 0 the depot, row p + 1 point p.
         self.xy = np.vstack([scenario.depot, scenario.points]).astype(float)
         self.to_sites = distance_matrix(self.xy, self.ground.sites)
@@ -115,6 +116,10 @@ class Context:
         #: earlier ones it tried): the compute a search budgets, counted,
         #: so that the budget gives one plan whatever the machine.
         self.work = 0
+        #: Candidates the searches have judged (``evaluations``, their
+        #: budget, answers from memory included) and splits run.
+        self.evaluations = 0
+        self.splits = 0
 
     def entries(self, sol: Solution) -> Entries:
         """The entries of ``sol``, with the best meeting place in every
@@ -236,54 +241,14 @@ def _chains(e: Entries, kind: int, hop):
     )
 
 
-def _differ(a: Entries, b: Entries, ka, kb) -> np.ndarray:
-    """Where entries ``ka`` of ``a`` and ``kb`` of ``b`` differ."""
-    return (
-        (a.site_array[ka] != b.site_array[kb])
-        | (a.kind_array[ka] != b.kind_array[kb])
-        | (a.xy_array[ka] != b.xy_array[kb]).any(axis=1)
-    )
-
-
-def _first_change(a: Entries, b: Entries) -> int:
-    """The first entry position where ``a`` and ``b`` differ."""
-    n = min(len(a.site_array), len(b.site_array))
-    k = np.arange(n)
-    d = _differ(a, b, k, k)
-    return int(np.argmax(d)) if d.any() else n
-
-
-def _same_tail(a: Entries, b: Entries, head: int) -> int:
-    """How many entries ``a`` and ``b`` share at their ends, counting
-    only entries after the first ``head`` of each."""
-    na, nb = len(a.site_array), len(b.site_array)
-    n = min(na, nb) - head
-    if n <= 0:
-        return 0
-    back = np.arange(1, n + 1)
-    d = _differ(a, b, na - back, nb - back)
-    return int(np.argmax(d)) if d.any() else n
-
-
-def _shifted(here, there, tol=1e-6):
-    """The time by which the labels ``here`` trail the labels ``there``
-    if both hold the same fuels in the same order (``None`` if not)."""
-    if len(here) != len(there):
-        return None
-    shift = here[0][0] - there[0][0]
-    for a, b in zip(here, there):
-        if abs(a[1] - b[1]) > tol or abs(a[0] - b[0] - shift) > tol:
-            return None
-    return shift
-
-
 def split(ctx: Context, e: Entries, base=None, full: bool = True):
     """The fastest cut of the entries into legs (module docstring).
 
     ``base`` is (entries, fronts) of an earlier split: the labels of every
     rendezvous before the first entry that differs are taken from it (a
     label depends only on the entries up to its own), so a local move
-    re-runs only the part of the programme it changes.
+    re-runs only the part of the programme it changes
+    (:mod:`uavugv.planners.reuse`).
 
     With ``full`` off and a ``base``, the programme also stops early once
     it is past the last entry that differs and the labels of every
@@ -301,8 +266,13 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
         labels per rendezvous (for a later ``base``); ``None`` if no cut is
         feasible.
     """
+    ctx.splits += 1
     uav, site, n = ctx.uav, e.site, len(e.site)
-    gd, flown_many, driven_many = _distances(ctx, e)
+    flown_many, driven_many = _distances(ctx, e)
+    # The UGV's drive from entry i to entry j, inline in the hot loop: in
+    # free terrain straight, on a road read from j's column.
+    free, hypot, into = ctx.free, math.hypot, ctx.road_into
+    xs, ys = e.xy_array.T.tolist() if free else (None, None)
     # The hops from each entry to the next point of a kind and from the
     # last one before it, once, not once per leg.
     cum_a, next_a, prev_a, out_a, in_a = _chains(e, UAV_POINT, flown_many)
@@ -316,14 +286,20 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
     rho, fixed = uav.recharge.power, uav.recharge.time
     window, keep = ctx.options.window, ctx.options.keep_labels
     rendezvous = [k for k in range(n) if site[k] >= 0]
-    front, first, tail = _reuse(e, base, rendezvous, full, capacity)
+    front, first, tail = reuse(e, base, rendezvous, full, capacity)
     chain_a = (cum_a, next_a, prev_a)
     work = 0
     for jj in range(first, len(rendezvous)):
         j = rendezvous[jj]
         la, lg = prev_a[j - 1], prev_g[j - 1]
-        end_a, end_g = cum_a[la] + in_a[j], cum_g[lg] + in_g[j]
+        top_a = cum_a[la]
+        end_a, end_g = top_a + in_a[j], cum_g[lg] + in_g[j]
+        if free:
+            xj, yj = xs[j], ys[j]
+        else:
+            col = into[site[j]]
         labels = []
+        append = labels.append
         ii = jj
         for ii in range(jj - 1, -1, -1):
             i = rendezvous[ii]
@@ -331,7 +307,7 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
                 break
             fa = next_a[i + 1]
             has_a = fa < j
-            if has_a and cum_a[la] - cum_a[fa] > reach:
+            if has_a and top_a - cum_a[fa] > reach:
                 break
             here = front.get(i)
             if here is None:
@@ -341,15 +317,21 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
             if not has_a:
                 if has_g:  # a ride through UGV points: legs between them
                     continue
-                drive = gd(i, j) / v_g
+                d = hypot(xj - xs[i], yj - ys[i]) if free else col[site[i]]
+                drive = d / v_g
                 labels += [(lab[0] + drive, lab[1], i, lab) for lab in here]
                 continue
             fly = (out_a[i] - cum_a[fa] + end_a) / v_a
             need = power * fly
             if need > cap:
                 continue
-            d = out_g[i] - cum_g[fg] + end_g if has_g else gd(i, j)
-            busy = max(d / v_g, fly)
+            if has_g:
+                d = out_g[i] - cum_g[fg] + end_g
+            else:
+                d = hypot(xj - xs[i], yj - ys[i]) if free else col[site[i]]
+            busy = d / v_g
+            if fly > busy:
+                busy = fly
             # Every label that must charge leaves with the same fuel
             # (the reserve, or a full tank less the flight): only the
             # earliest of them can be on the front.
@@ -358,7 +340,7 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
                 t, fuel = lab[0], lab[1]
                 short = need - (fuel - reserve)
                 if short <= 0:
-                    labels.append((t + busy, fuel - need, i, lab))
+                    append((t + busy, fuel - need, i, lab))
                     continue
                 if rate:
                     t += short / rho
@@ -369,12 +351,12 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
                 if charged is None or t + busy < charged[0]:
                     charged = (t + busy, fuel - need, i, lab)
             if charged is not None:
-                labels.append(charged)
+                append(charged)
         work += jj - ii
         if labels:
             front[j] = prune_labels(labels, rate, rho, keep)
         if j >= tail.start and jj + 1 < len(rendezvous):
-            shift = _settled(
+            shift = settled(
                 jj, rendezvous, front, tail, chain_a, window, reach
             )
             if shift is not None:
@@ -392,88 +374,20 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
 
 
 def _distances(ctx: Context, e: Entries):
-    """(drive, flown_many, driven_many): the UGV's distance between two
-    entries, and the flown and driven lengths between entry arrays."""
+    """(flown_many, driven_many): the flown and driven lengths between
+    entry arrays (in free terrain the UGV drives straight)."""
     pts, sites = e.xy_array, e.site_array
 
     def flown_many(a, b):
         return np.hypot(*(pts[b] - pts[a]).T)
 
-    if ctx.free:  # the UGV drives straight
-        xs, ys = pts[:, 0].tolist(), pts[:, 1].tolist()
-        hypot = math.hypot
-
-        def drive(a, b):
-            return hypot(xs[b] - xs[a], ys[b] - ys[a])
-
-        return drive, flown_many, flown_many
-    road, site = ctx.road, e.site
-
-    def drive(a, b):
-        return road[site[a]][site[b]]
+    if ctx.free:
+        return flown_many, flown_many
 
     def driven_many(a, b):
         return ctx.ground.distances[sites[a], sites[b]]
 
-    return drive, flown_many, driven_many
-
-
-class _Tail(NamedTuple):
-    """The stretch of entries a move left as the base's end: entries from
-    ``start`` on are the base's ``offset`` places later, whose fronts are
-    ``fronts`` (``None``, ``start`` past the end: no stretch to stop on)."""
-
-    start: int
-    offset: int = 0
-    fronts: dict | None = None
-
-
-def _reuse(e: Entries, base, rendezvous, full: bool, capacity: float):
-    """Where the programme starts: (front, first rendezvous to label,
-    tail), the fronts before the first change taken from ``base``
-    (``split``), and the stretch ``e`` shares with the base's end."""
-    n = len(e.site)
-    if base is None:
-        return {0: [(0.0, capacity, None, None)]}, 1, _Tail(n)
-    m = _first_change(base[0], e)
-    front = {j: f for j, f in base[1].items() if j < m}
-    first = next(
-        (jj for jj, j in enumerate(rendezvous) if j >= m), len(rendezvous)
-    )
-    if full:
-        return front, max(first, 1), _Tail(n)
-    start = n - _same_tail(base[0], e, m)
-    return front, max(first, 1), _Tail(start, len(base[0].site) - n, base[1])
-
-
-def _settled(jj, rendezvous, front, tail: _Tail, chain_a, window, reach):
-    """The shift if every rendezvous that the one after ``jj`` can start a
-    leg from (``split``'s own ``window`` and ``reach``) lies in the
-    stretch ``tail`` shared with the base and holds the base's labels
-    there, all later by one shift; else ``None``.
-    """
-    cum_a, next_a, prev_a = chain_a
-    jn = rendezvous[jj + 1]
-    la, shift = prev_a[jn - 1], None
-    for ii in range(jj, -1, -1):
-        i = rendezvous[ii]
-        if jn - i > window:
-            break
-        fa = next_a[i + 1]
-        if fa < jn and cum_a[la] - cum_a[fa] > reach:
-            break
-        if i < tail.start:
-            return None
-        here, there = front.get(i), tail.fronts.get(i + tail.offset)
-        if here is None or there is None:
-            if here is not there:
-                return None
-            continue
-        moved = _shifted(here, there)
-        if moved is None or (shift is not None and abs(moved - shift) > 1e-6):
-            return None
-        shift = moved
-    return shift
+    return flown_many, driven_many
 
 
 def _legs(best, n: int) -> list[tuple[int, int]]:

@@ -195,9 +195,10 @@ class _Search:
     def __init__(self, ctx: Context, deadline: float) -> None:
         opts = ctx.options
         self.ctx, self.deadline = ctx, deadline
-        self.budget = opts.max_evals
+        # Both budgets run on the context's counts (a memory answer
+        # counted as the split it stands for).
+        self.evals_until = ctx.evaluations + opts.max_evals
         self.work_until = ctx.work + opts.max_work
-        self.evals = 0
         #: Moves found no shorter, by (move, solution): the work each cost.
         self.rejected: dict[tuple[Solution, Solution], int] = {}
         d = ctx.flown[1:, 1:]
@@ -209,7 +210,7 @@ class _Search:
     def left(self) -> bool:
         """Whether evaluations and time remain."""
         return (
-            self.evals < self.budget
+            self.ctx.evaluations < self.evals_until
             and self.ctx.work < self.work_until
             and time.perf_counter() <= self.deadline
         )
@@ -217,7 +218,7 @@ class _Search:
     def _evaluate(self, cand: Solution, base):
         """The cost of a candidate (legs and labels may be missing:
         ``split`` with ``full`` off), counted against the budget."""
-        self.evals += 1
+        self.ctx.evaluations += 1
         return evaluate(self.ctx, cand, base, full=False)
 
     def _improves(self, cand: Solution, sol: Solution, found):
@@ -235,7 +236,7 @@ class _Search:
         key = (cand, sol)
         work = self.rejected.get(key) if _REMEMBER else None
         if work is not None:
-            self.evals += 1
+            self.ctx.evaluations += 1
             self.ctx.work += work
             return None
         before = self.ctx.work

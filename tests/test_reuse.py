@@ -1,0 +1,101 @@
+"""What a split takes from an earlier one: the first change, the shared
+tail, the labels before the change, and the time shift of later labels."""
+
+import random
+
+import pytest
+
+from uavugv import UAV, UGV
+from uavugv.experiments.suites import make_scenario
+from uavugv.planners.meetings import Context, Solution, split
+from uavugv.planners.options import RendezvousOptions, TourOptions
+from uavugv.planners.rendezvous import starts
+from uavugv.planners.reuse import first_change, reuse, same_tail, shifted
+
+
+def _moved(order, rng):
+    """``order`` with one point moved elsewhere."""
+    order = list(order)
+    p = order.pop(rng.randrange(len(order)))
+    order.insert(rng.randrange(len(order) + 1), p)
+    return tuple(order)
+
+
+def _rows(e):
+    """Each entry as a comparable tuple (site, kind, x, y)."""
+    return [
+        (s, k, *xy)
+        for s, k, xy in zip(e.site, e.kind, e.xy_array.tolist(), strict=True)
+    ]
+
+
+@pytest.mark.parametrize("suite", ["free", "road"])
+def test_first_change_and_shared_tail_match_a_plain_comparison(suite):
+    """Against entry-by-entry comparison of two solutions' entries, one
+    a point moved from the other (20 random moves)."""
+    s = make_scenario(suite, "small", 1)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions())
+    rng = random.Random(4)
+    base = Solution(tuple(range(s.n_points)), frozenset())
+    a = ctx.entries(base)
+    for _ in range(20):
+        b = ctx.entries(Solution(_moved(base.order, rng), frozenset()))
+        ra, rb = _rows(a), _rows(b)
+        m = next(
+            (k for k, (x, y) in enumerate(zip(ra, rb)) if x != y),
+            min(len(ra), len(rb)),
+        )
+        assert first_change(a, b) == m
+        tail = 0
+        while (
+            tail < min(len(ra), len(rb)) - m and ra[-1 - tail] == rb[-1 - tail]
+        ):
+            tail += 1
+        assert same_tail(a, b, m) == tail
+
+
+def test_shifted_labels():
+    """Labels with the same fuels, each later by one time: that time;
+    other fuels, a time that is not one shift, or another count: None."""
+    there = [(10.0, 5.0), (20.0, 7.0)]
+    assert shifted([(13.5, 5.0), (23.5, 7.0)], there) == pytest.approx(3.5)
+    assert shifted([(13.5, 5.0), (23.5, 8.0)], there) is None
+    assert shifted([(13.5, 5.0), (24.5, 7.0)], there) is None
+    assert shifted([(13.5, 5.0)], there) is None
+
+
+@pytest.mark.parametrize("suite", ["free", "road"])
+def test_reused_labels_are_the_base_labels_and_cost_as_a_fresh_split(suite):
+    """The labels before the first change are the base's, the programme
+    starts at the first rendezvous at or after it, and the split that
+    reuses them (whole, or stopped early for a cost) costs exactly what
+    a fresh split does."""
+    s = make_scenario(suite, "small", 2)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions())
+    rng = random.Random(9)
+    base_sol = next(starts(ctx, TourOptions(), 5))
+    e0 = ctx.entries(base_sol)
+    _, _, fronts = split(ctx, e0)
+    capacity = UAV().capacity
+    fresh, _, tail = reuse(e0, None, [0], True, capacity)
+    assert fresh == {0: [(0.0, capacity, None, None)]}
+    assert tail.start == len(e0.site)
+    for _ in range(10):
+        moved = Solution(_moved(base_sol.order, rng), base_sol.driven)
+        e = ctx.entries(moved)
+        rendezvous = [k for k in range(len(e.site)) if e.site[k] >= 0]
+        front, first, _ = reuse(e, (e0, fronts), rendezvous, True, capacity)
+        m = first_change(e0, e)
+        assert front == {j: f for j, f in fronts.items() if j < m}
+        # Labelled afresh from the first rendezvous at or after the change
+        # (never the depot's, which holds the start).
+        assert all(j < m for j in rendezvous[1:first])
+        assert first == len(rendezvous) or rendezvous[first] >= m or first == 1
+        whole = split(ctx, e)
+        if whole is None:
+            assert split(ctx, e, (e0, fronts)) is None
+            continue
+        again = split(ctx, e, (e0, fronts))
+        quick = split(ctx, e, (e0, fronts), full=False)
+        assert again[0] == whole[0] and again[1] == whole[1]
+        assert quick[0] == pytest.approx(whole[0], abs=1e-6)
