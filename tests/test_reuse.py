@@ -77,14 +77,14 @@ def test_reused_labels_are_the_base_labels_and_cost_as_a_fresh_split(suite):
     e0 = ctx.entries(base_sol)
     _, _, fronts = split(ctx, e0)
     capacity = UAV().capacity
-    fresh, _, tail = reuse(e0, None, [0], True, capacity)
+    fresh, _, tail = reuse(e0, None, [0], True, (0.0, capacity, None, None))
     assert fresh == {0: [(0.0, capacity, None, None)]}
     assert tail.start == len(e0.site)
     for _ in range(10):
         moved = Solution(_moved(base_sol.order, rng), base_sol.driven)
         e = ctx.entries(moved)
         rendezvous = [k for k in range(len(e.site)) if e.site[k] >= 0]
-        front, first, _ = reuse(e, (e0, fronts), rendezvous, True, capacity)
+        front, first, _ = reuse(e, (e0, fronts), rendezvous, True, ())
         m = first_change(e0, e)
         assert front == {j: f for j, f in fronts.items() if j < m}
         # Labelled afresh from the first rendezvous at or after the change

@@ -195,3 +195,21 @@ def compute_metrics(
         flights=sum(1 for leg in uav_legs if leg.mode == Mode.FLY),
         recharges=sum(1 for leg in uav_legs if leg.mode == Mode.RECHARGE),
     )
+
+
+def most_at_once(intervals, tol: float = 1e-6) -> tuple[int, float, float]:
+    """The most intervals (t0, t1) open at one instant, and when (a
+    sweep); intervals that only touch, within ``tol`` s, do not overlap."""
+    events = []
+    for t0, t1 in intervals:
+        if t1 - t0 > tol:
+            events += [(t0 + tol, 1), (t1 - tol, -1)]
+    events.sort(key=lambda e: (e[0], e[1]))
+    most, now, when = 0, 0, (0.0, 0.0)
+    for k, (t, step) in enumerate(events):
+        now += step
+        if now > most:
+            most = now
+            after = events[k + 1][0] if k + 1 < len(events) else t
+            when = (t - tol, after + tol)
+    return most, *when

@@ -356,8 +356,10 @@ class TeamRecord:
         the depot; ``best+together``, ``best+turns``, ``best+blocks``: the
         one-UAV mission flown by all, :mod:`uavugv.planners.pairs`;
         ``fast-charged+...``: the same with the mission of a UAV that
-        charges ``min(k, c)`` times as fast; otherwise a one-UAV
-        method).
+        charges ``min(k, c)`` times as fast; ``relay``: two like UAVs
+        taking the legs of a meet-anywhere split in turn, one charging
+        while the other flies, :mod:`uavugv.planners.relay`; otherwise a
+        one-UAV method).
     mission_time
         When the team was back at the depot, s.
     """

@@ -120,6 +120,9 @@ class Context:
         #: budget, answers from memory included) and splits run.
         self.evaluations = 0
         self.splits = 0
+        #: The split that reads a solution (the relay's, for two UAVs, in
+        #: :class:`~uavugv.planners.relay.RelayContext`).
+        self.splitter = split
 
     def entries(self, sol: Solution) -> Entries:
         """The entries of ``sol``, with the best meeting place in every
@@ -286,7 +289,9 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
     rho, fixed = uav.recharge.power, uav.recharge.time
     window, keep = ctx.options.window, ctx.options.keep_labels
     rendezvous = [k for k in range(n) if site[k] >= 0]
-    front, first, tail = reuse(e, base, rendezvous, full, capacity)
+    front, first, tail = reuse(
+        e, base, rendezvous, full, (0.0, capacity, None, None)
+    )
     chain_a = (cum_a, next_a, prev_a)
     work = 0
     for jj in range(first, len(rendezvous)):
@@ -408,7 +413,7 @@ def evaluate(ctx: Context, sol: Solution, base=None, full: bool = True):
     """
     e = ctx.entries(sol)
     reuse = None if base is None else (base[1], base[3])
-    found = split(ctx, e, reuse, full)
+    found = ctx.splitter(ctx, e, reuse, full)
     if found is None:
         return None
     return found[0], e, found[1], found[2]

@@ -61,7 +61,6 @@ from .meetings import (
     Entries,
     Solution,
     evaluate,
-    split,
 )
 from .options import LeapfrogOptions, RendezvousOptions, TourOptions
 from .timeline import MissionBuilder
@@ -394,7 +393,7 @@ def polish(ctx: Context, found, *, max_evals: int, deadline: float):
         moved = True
         while moved and left():
             moved = False
-            for k in sorted({k for leg in legs for k in leg}):
+            for k in sorted({k for leg in legs for k in leg[:2]}):
                 if e.kind[k] != MEET or k in (0, last):
                     continue
                 for xy_k, site_k in moves(k, shifts):
@@ -404,10 +403,10 @@ def polish(ctx: Context, found, *, max_evals: int, deadline: float):
                     xy[k], site[k] = xy_k, site_k
                     cand = Entries(xy, site, e.kind_array, e.point_array)
                     evals += 1
-                    trial = split(ctx, cand, (e, fronts), full=False)
+                    trial = ctx.splitter(ctx, cand, (e, fronts), full=False)
                     if trial is None or trial[0] >= cost - 1e-6:
                         continue
-                    cost, legs, fronts = split(ctx, cand, (e, fronts))
+                    cost, legs, fronts = ctx.splitter(ctx, cand, (e, fronts))
                     e, moved = cand, True
                     break
     return cost, e, legs, fronts

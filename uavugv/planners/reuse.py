@@ -43,14 +43,22 @@ def same_tail(a: Entries, b: Entries, head: int) -> int:
     return int(np.argmax(d)) if d.any() else n
 
 
-def shifted(here, there, tol=1e-6):
+def shifted(here, there, tol=1e-6, times=1):
     """The time by which the labels ``here`` trail the labels ``there``
-    if both hold the same fuels in the same order (``None`` if not)."""
+    if both hold the same fuels in the same order (``None`` if not).
+
+    A label of the one-UAV split is (time, fuel, ...), ``times`` 1; of
+    the relay's (:mod:`uavugv.planners.relay`) (time, time, fuel, fuel,
+    ...), ``times`` 2."""
     if len(here) != len(there):
         return None
     shift = here[0][0] - there[0][0]
     for a, b in zip(here, there):
-        if abs(a[1] - b[1]) > tol or abs(a[0] - b[0] - shift) > tol:
+        if abs(a[times] - b[times]) > tol or abs(a[0] - b[0] - shift) > tol:
+            return None
+        if times == 2 and (
+            abs(a[3] - b[3]) > tol or abs(a[1] - b[1] - shift) > tol
+        ):
             return None
     return shift
 
@@ -65,13 +73,14 @@ class Tail(NamedTuple):
     fronts: dict | None = None
 
 
-def reuse(e: Entries, base, rendezvous, full: bool, capacity: float):
+def reuse(e: Entries, base, rendezvous, full: bool, start: tuple):
     """Where the programme starts: (front, first rendezvous to label,
     tail), the fronts before the first change taken from ``base``
-    (``split``), and the stretch ``e`` shares with the base's end."""
+    (``split``; ``start`` the depot's label when there is none), and the
+    stretch ``e`` shares with the base's end."""
     n = len(e.site)
     if base is None:
-        return {0: [(0.0, capacity, None, None)]}, 1, Tail(n)
+        return {0: [start]}, 1, Tail(n)
     m = first_change(base[0], e)
     front = {j: f for j, f in base[1].items() if j < m}
     first = next(
@@ -83,11 +92,14 @@ def reuse(e: Entries, base, rendezvous, full: bool, capacity: float):
     return front, max(first, 1), Tail(start, len(base[0].site) - n, base[1])
 
 
-def settled(jj, rendezvous, front, tail: Tail, chain_a, window, reach):
+def settled(
+    jj, rendezvous, front, tail: Tail, chain_a, window, reach, times=1
+):
     """The shift if every rendezvous that the one after ``jj`` can start a
     leg from (``split``'s own ``window`` and ``reach``) lies in the
     stretch ``tail`` shared with the base and holds the base's labels
-    there, all later by one shift; else ``None``.
+    there, all later by one shift; else ``None`` (labels with ``times``
+    times: :func:`shifted`).
     """
     cum_a, next_a, prev_a = chain_a
     jn = rendezvous[jj + 1]
@@ -106,7 +118,7 @@ def settled(jj, rendezvous, front, tail: Tail, chain_a, window, reach):
             if here is not there:
                 return None
             continue
-        moved = shifted(here, there)
+        moved = shifted(here, there, times=times)
         if moved is None or (shift is not None and abs(moved - shift) > 1e-6):
             return None
         shift = moved

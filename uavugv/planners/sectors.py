@@ -13,12 +13,13 @@ the standing and reach bounds) is least is kept. UAV ``i`` joins team
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import pairwise
 
 import numpy as np
 
 from ..model.fleet import Fleet
+from ..model.legs import Leg
 from ..model.scenario import Scenario
 from ..solvers.bounds import fleet_lower_bound
 
@@ -85,4 +86,12 @@ def sub_scenario(scenario: Scenario, ids) -> Scenario:
         road=scenario.road,
         name=scenario.name,
         crs=scenario.crs,
+    )
+
+
+def to_fleet_ids(legs, ids) -> tuple[Leg, ...]:
+    """Legs of a sub-scenario with visits as the fleet scenario's ids."""
+    return tuple(
+        replace(leg, visits=tuple(int(ids[i]) for i in leg.visits))
+        for leg in legs
     )

@@ -14,10 +14,13 @@ UAVs as a team.
    flown by all the UAVs (:mod:`~uavugv.planners.pairs`: together, in
    turn, in blocks), with ``c >= 2`` chargers the same ways of flying the
    one-UAV ``best`` mission of a UAV that charges ``min(k, c)`` times as
-   fast (its recharges stand for a block's side-by-side charges), and the
-   lead UAV's mission on the far points with the others flying round
-   trips out of the depot. The squad's paper mission is the one the
-   one-UAV ``best`` already planned
+   fast (its recharges stand for a block's side-by-side charges), two
+   like UAVs in relay on a meet-anywhere split of their own (one charges
+   while the other flies, :mod:`~uavugv.planners.relay`, its search
+   started from the one-UAV plan), and the lead UAV's mission on the far
+   points with the others flying round trips out of the depot. A way
+   that seats more UAVs at once than the UGV's ``carry`` is dropped. The
+   squad's paper mission is the one the one-UAV ``best`` already planned
    (:func:`~uavugv.planners.paper.shared_paper_plans`), not planned again.
 3. **The fleet plan.** The teams' timelines under the fleet's ids; a UAV
    or UGV no team uses stays at the depot. ``best`` is never slower than
@@ -55,7 +58,7 @@ from ..errors import InfeasibleError, InputError
 from ..model.fleet import Fleet, FleetPlan
 from ..model.ground import Ground
 from ..model.info import PlanInfo
-from ..model.legs import Leg, Mode
+from ..model.legs import Leg, Mode, most_at_once
 from ..model.mission import Plan
 from ..model.records import FleetDetails, PaperDetails, TeamRecord
 from ..model.scenario import Scenario
@@ -64,8 +67,9 @@ from .blocks import fly_in_blocks, fly_in_turn
 from .pairs import fly_together
 from .paper import shared_paper_plans
 from .processes import in_processes, process_count
+from .relay import relay_team
 from .roads import on_the_finest_road
-from .sectors import Team, divide, sub_scenario
+from .sectors import Team, divide, sub_scenario, to_fleet_ids
 from .squad import depot_sorties, paper_squad, planning_uav
 
 PlanOne = Callable[..., Plan]
@@ -247,6 +251,9 @@ def _plan_team(
     several = len(team.uavs) > 1
     if several and method == "best" and options:
         options += _shared(one, fleet, team, ids)
+        if _left(deadline) > 0:
+            within = _within(plan_args, _left(deadline))
+            options += relay_team(one, sub, fleet, team, lead, within, ids)
     chargers = fleet.chargers[team.ugv]
     if several and chargers > 1 and method == "best" and _left(deadline) > 0:
         options += _fast_charged(
@@ -257,15 +264,36 @@ def _plan_team(
         and method != "ugv-only"
         and (not options or _left(deadline) > 0)
     ):
-        options.append(
-            _squad(sub, fleet, team, method, plan_one, plan_args, ids)
-        )
+        try:
+            options.append(
+                _squad(sub, fleet, team, method, plan_one, plan_args, ids)
+            )
+        except InfeasibleError:
+            # The squad needs every UAV on board; with fewer seats the
+            # one-UAV plan (the others at home) still stands.
+            if not options:
+                raise
     if several and method == "best" and _left(deadline) > 0:
         ceiling = min(o[1].mission_time for o in options)
         within = _within(plan_args, _left(deadline))
         helped = _helped(sub, fleet, team, lead, plan_one, within, ids)
         options += [h for h in helped if h[1].mission_time < ceiling]
-    return min(options, key=lambda o: o[1].mission_time)
+    # Sharing ways that seat more UAVs at once than the UGV carries are
+    # dropped; the one-UAV plan (one rider) always fits.
+    carry = fleet.carry[team.ugv]
+    seated = [o for o in options if _riders(o[0], ugv_id) <= carry]
+    return min(seated or options, key=lambda o: o[1].mission_time)
+
+
+def _riders(legs: dict, ugv_id: str) -> int:
+    """The most UAVs riding on ``ugv_id`` at once in a team's legs."""
+    spans = [
+        (leg.t0, leg.t1)
+        for own in legs.values()
+        for leg in own
+        if leg.mode == Mode.RIDE and leg.ugv == ugv_id
+    ]
+    return most_at_once(spans)[0]
 
 
 def _helped(sub, fleet, team, lead, plan_one, plan_args, ids):
@@ -320,7 +348,7 @@ def _helped_once(
     # A helper with no trip (fewer trips than helpers) stays at home.
     flew = [(i, own) for i, own in zip(helpers, flown) if own]
     for i, own in flew:
-        legs[fleet.uav_ids[i]] = _renumber(tuple(own), ids)
+        legs[fleet.uav_ids[i]] = to_fleet_ids(tuple(own), ids)
     end = max(leg[-1].t1 for leg in legs.values() if leg)
     uavs = tuple(fleet.uav_ids[i] for i in (lead, *(i for i, _ in flew)))
     record = TeamRecord(record.ugv, uavs, tuple(ids), "best+depot", end)
@@ -349,9 +377,9 @@ def _squad(sub, fleet, team, method, plan_one, plan_args, ids):
         ugv_id,
         allow_ride=plan_args.get("allow_ride", True),
     )
-    legs = {ugv_id: _renumber(ugv_legs, ids)}
+    legs = {ugv_id: to_fleet_ids(ugv_legs, ids)}
     for i, own in zip(team.uavs, uav_legs):
-        legs[fleet.uav_ids[i]] = _renumber(own, ids)
+        legs[fleet.uav_ids[i]] = to_fleet_ids(own, ids)
     end = max(leg[-1].t1 for leg in legs.values() if leg)
     record = TeamRecord(
         ugv_id,
@@ -392,9 +420,9 @@ def _shared(one: Plan, fleet, team: Team, ids, tag: str = "best") -> list:
         if shared is None:
             continue
         uav_legs, ugv_legs = shared
-        legs = {ugv_id: _renumber(ugv_legs, ids)}
+        legs = {ugv_id: to_fleet_ids(ugv_legs, ids)}
         for i, own in zip(team.uavs, uav_legs):
-            legs[fleet.uav_ids[i]] = _renumber(own, ids)
+            legs[fleet.uav_ids[i]] = to_fleet_ids(own, ids)
         end = max(leg[-1].t1 for leg in legs.values() if leg)
         record = TeamRecord(ugv_id, uavs, tuple(ids), f"{tag}+{how}", end)
         out.append((legs, record, list(one.stops), one.scenario.road))
@@ -443,22 +471,14 @@ def _from_one(one: Plan, fleet, team: Team, lead, ids, how: str):
     """A one-UAV team plan under fleet ids (``lead`` flew; others home)."""
     ugv_id = fleet.ugv_ids[team.ugv]
     as_fleet = FleetPlan.from_plan(one)
-    legs = {ugv_id: _renumber(as_fleet.legs["ugv1"], ids)}
+    legs = {ugv_id: to_fleet_ids(as_fleet.legs["ugv1"], ids)}
     used: tuple[str, ...] = ()
     if lead is not None:
         uav_legs = tuple(
             replace(leg, ugv=ugv_id) if leg.ugv else leg
             for leg in as_fleet.legs["uav1"]
         )
-        legs[fleet.uav_ids[lead]] = _renumber(uav_legs, ids)
+        legs[fleet.uav_ids[lead]] = to_fleet_ids(uav_legs, ids)
         used = (fleet.uav_ids[lead],)
     record = TeamRecord(ugv_id, used, tuple(ids), how, one.mission_time)
     return legs, record, list(one.stops), one.scenario.road
-
-
-def _renumber(legs, ids) -> tuple[Leg, ...]:
-    """Legs of a sub-scenario with visits as the fleet scenario's ids."""
-    return tuple(
-        replace(leg, visits=tuple(int(ids[i]) for i in leg.visits))
-        for leg in legs
-    )

@@ -18,7 +18,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..model.fleet import FLEET_FORMAT, Fleet, fleet_metrics
-from ..model.legs import UAV_MODES, UGV_MODES, Leg, Metrics, Mode
+from ..model.legs import (
+    UAV_MODES,
+    UGV_MODES,
+    Leg,
+    Metrics,
+    Mode,
+    most_at_once,
+)
 from ..model.mission import uav_from_dict, ugv_from_dict
 from .record import TIME_TOL, PlanRecord, as_point, close, finite
 from .rules import (
@@ -199,23 +206,6 @@ def ugv_names_rule(f: FleetRecord) -> list[str]:
     return bad
 
 
-def most_at_once(intervals) -> tuple[int, float, float]:
-    """The most intervals open at one instant, and when (a sweep)."""
-    events = []
-    for t0, t1 in intervals:
-        if t1 - t0 > TIME_TOL:
-            events += [(t0 + TIME_TOL, 1), (t1 - TIME_TOL, -1)]
-    events.sort(key=lambda e: (e[0], e[1]))
-    most, now, when = 0, 0, (0.0, 0.0)
-    for k, (t, step) in enumerate(events):
-        now += step
-        if now > most:
-            most = now
-            after = events[k + 1][0] if k + 1 < len(events) else t
-            when = (t - TIME_TOL, after + TIME_TOL)
-    return most, *when
-
-
 def _capacity_rule(f: FleetRecord, mode: Mode, table, verb, noun):
     bad = []
     for gid in f.ugvs:
@@ -225,7 +215,7 @@ def _capacity_rule(f: FleetRecord, mode: Mode, table, verb, noun):
             for leg in r.uav_legs
             if leg.mode == mode and leg.ugv == gid
         ]
-        most, t0, t1 = most_at_once(spans)
+        most, t0, t1 = most_at_once(spans, TIME_TOL)
         limit = table[gid]
         if isinstance(limit, int) and most > limit:
             bad.append(
