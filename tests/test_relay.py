@@ -7,11 +7,13 @@ from __future__ import annotations
 
 import itertools
 import math
+import random
 
 import pytest
 from helpers import UNBOUND, assert_valid
 
 from uavugv import free_scenario, plan, road_scenario
+from uavugv.experiments.suites import make_scenario
 from uavugv.model.fleet import Fleet, FleetPlan
 from uavugv.model.legs import Mode
 from uavugv.model.vehicles import UAV, UGV, RechargeModel
@@ -161,3 +163,29 @@ def test_unlike_uavs_or_one_seat_fly_no_relay():
         p = plan(s, "best", fleet=f, **fast)
         assert_valid(p)
         assert all(t.method != "relay" for t in p.info.details.teams)
+
+
+@pytest.mark.parametrize(("suite", "chargers"), [("free", 1), ("road", 2)])
+def test_relay_split_reusing_a_base_costs_as_a_fresh_one(suite, chargers):
+    """Labels taken from an earlier split, and the early stop on a shared
+    tail shifted in time, give the fresh split's cost (and, run whole,
+    its legs)."""
+    s = make_scenario(suite, "small", 2)
+    ctx = RelayContext(s, UAV(), UGV(), RendezvousOptions(), chargers)
+    rng = random.Random(4)
+    base = next(starts(ctx, TourOptions(), 5))
+    e0 = ctx.entries(base)
+    _, _, fronts = relay_split(ctx, e0)
+    for _ in range(8):
+        order = list(base.order)
+        p = order.pop(rng.randrange(len(order)))
+        order.insert(rng.randrange(len(order) + 1), p)
+        e = ctx.entries(Solution(tuple(order), base.driven))
+        whole = relay_split(ctx, e)
+        if whole is None:
+            assert relay_split(ctx, e, (e0, fronts)) is None
+            continue
+        again = relay_split(ctx, e, (e0, fronts))
+        quick = relay_split(ctx, e, (e0, fronts), full=False)
+        assert again[0] == whole[0] and again[1] == whole[1]
+        assert quick[0] == pytest.approx(whole[0], abs=1e-6)

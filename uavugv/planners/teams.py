@@ -14,11 +14,12 @@ UAVs as a team.
    flown by all the UAVs (:mod:`~uavugv.planners.pairs`: together, in
    turn, in blocks), with ``c >= 2`` chargers the same ways of flying the
    one-UAV ``best`` mission of a UAV that charges ``min(k, c)`` times as
-   fast (its recharges stand for a block's side-by-side charges), two
-   like UAVs in relay on a meet-anywhere split of their own (one charges
-   while the other flies, :mod:`~uavugv.planners.relay`, its search
-   started from the one-UAV plan), and the lead UAV's mission on the far
-   points with the others flying round trips out of the depot. A way
+   fast (its recharges stand for a block's side-by-side charges), the
+   lead UAV's mission on the far points with the others flying round
+   trips out of the depot, and, with the time these leave, two like UAVs
+   in relay on a meet-anywhere split of their own (one charges while the
+   other flies, :mod:`~uavugv.planners.relay`, its search started from
+   the one-UAV plan). A way
    that seats more UAVs at once than the UGV's ``carry`` is dropped. The
    squad's paper mission is the one the one-UAV ``best`` already planned
    (:func:`~uavugv.planners.paper.shared_paper_plans`), not planned again.
@@ -251,9 +252,6 @@ def _plan_team(
     several = len(team.uavs) > 1
     if several and method == "best" and options:
         options += _shared(one, fleet, team, ids)
-        if _left(deadline) > 0:
-            within = _within(plan_args, _left(deadline))
-            options += relay_team(one, sub, fleet, team, lead, within, ids)
     chargers = fleet.chargers[team.ugv]
     if several and chargers > 1 and method == "best" and _left(deadline) > 0:
         options += _fast_charged(
@@ -278,6 +276,11 @@ def _plan_team(
         within = _within(plan_args, _left(deadline))
         helped = _helped(sub, fleet, team, lead, plan_one, within, ids)
         options += [h for h in helped if h[1].mission_time < ceiling]
+    if several and method == "best" and options and _left(deadline) > 0:
+        # Last, with the time the others leave: its search is the
+        # costliest, and where it gets little time the others still stand.
+        within = _within(plan_args, _left(deadline))
+        options += relay_team(one, sub, fleet, team, lead, within, ids)
     # Sharing ways that seat more UAVs at once than the UGV carries are
     # dropped; the one-UAV plan (one rider) always fits.
     carry = fleet.carry[team.ugv]
