@@ -47,7 +47,6 @@ import time
 from itertools import pairwise
 
 from ..model.geometry import points_at
-from ..model.legs import Leg, Mode
 from ..model.mission import Plan
 from ..model.records import RendezvousDetails, SplitDetails, TeamRecord
 from ..model.scenario import Scenario
@@ -305,23 +304,7 @@ def _charge(track: UavTrack, energy: float, ugv_id: str, within=None):
         if room <= 1e-9 or (within is not None and within < recharge.time):
             return
         energy = room
-    energy = min(energy, room)
-    if energy <= 0:
-        return
-    t1 = track.time + recharge.duration(energy)
-    track.legs.append(
-        Leg(
-            Mode.RECHARGE,
-            track.time,
-            t1,
-            (track.at,),
-            (),
-            track.fuel,
-            track.fuel + energy,
-            ugv_id,
-        )
-    )
-    track.time, track.fuel = t1, track.fuel + energy
+    track.charge_by(energy, ugv_id)
 
 
 def _drive(ctx: Context, e: Entries, ugv: UgvTrack, way) -> None:

@@ -81,22 +81,30 @@ class UavTrack:
     def recharge_from(self, t: float, ugv: str | None) -> float:
         """Wait until ``t``, then charge to full; returns the end."""
         self.wait_until(t, ugv)
-        duration = self.charge_time()
-        if duration > 0:
-            t1 = self.time + duration
-            self.legs.append(
-                Leg(
-                    Mode.RECHARGE,
-                    self.time,
-                    t1,
-                    (self.at,),
-                    (),
-                    self.fuel,
-                    self.uav.capacity,
-                    ugv,
-                )
+        return self.charge_by(self.uav.capacity - self.fuel, ugv)
+
+    def charge_by(self, energy: float, ugv: str | None) -> float:
+        """Charge by ``energy`` J from now, at most to full (on ``ugv``, or
+        at the depot); returns the end."""
+        room = self.uav.capacity - self.fuel
+        energy = min(energy, room)
+        if energy <= 1e-9 or room <= 1e-9:
+            return self.time
+        t1 = self.time + self.uav.recharge.duration(energy)
+        fuel1 = self.uav.capacity if energy >= room else self.fuel + energy
+        self.legs.append(
+            Leg(
+                Mode.RECHARGE,
+                self.time,
+                t1,
+                (self.at,),
+                (),
+                self.fuel,
+                fuel1,
+                ugv,
             )
-            self.time, self.fuel = t1, self.uav.capacity
+        )
+        self.time, self.fuel = t1, fuel1
         return self.time
 
     def ride(self, ugv_legs, t0: float, t1: float, ugv: str) -> None:
