@@ -331,10 +331,11 @@ def relay_mission(
     warm: tuple[Solution, ...] = (),
     leapfrog: LeapfrogOptions | None = None,
 ):
-    """The meet-anywhere search (:func:`~uavugv.planners.rendezvous.
-    rendezvous`: its starts, local search and polish) on the relay split,
-    from ``warm`` solutions too (a one-UAV plan's, :func:`warm_from`):
-    (context, entries, legs, mission time), or ``None``."""
+    """The meet-anywhere search
+    (:func:`~uavugv.planners.rendezvous.rendezvous`: its starts, local
+    search and polish) on the relay split, from ``warm`` solutions too (a
+    one-UAV plan's, :func:`warm_from`): (context, entries, legs, mission
+    time), or ``None``."""
     from .rendezvous import improve, polish, starts
 
     if scenario.n_points == 0:
