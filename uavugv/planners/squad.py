@@ -73,11 +73,6 @@ class UavTrack:
             )
             self.time = t
 
-    def charge_time(self) -> float:
-        """How long a charge to full takes from the fuel now, s."""
-        room = self.uav.capacity - self.fuel
-        return self.uav.recharge.duration(room) if room > 1e-9 else 0.0
-
     def recharge_from(self, t: float, ugv: str | None) -> float:
         """Wait until ``t``, then charge to full; returns the end."""
         self.wait_until(t, ugv)
@@ -88,7 +83,7 @@ class UavTrack:
         at the depot); returns the end."""
         room = self.uav.capacity - self.fuel
         energy = min(energy, room)
-        if energy <= 1e-9 or room <= 1e-9:
+        if energy <= 1e-9:
             return self.time
         t1 = self.time + self.uav.recharge.duration(energy)
         fuel1 = self.uav.capacity if energy >= room else self.fuel + energy
