@@ -24,6 +24,7 @@ from uavugv.planners.relay import (
     build_relay,
     relay_mission,
     relay_split,
+    warm_from,
 )
 from uavugv.planners.rendezvous import starts
 
@@ -138,6 +139,31 @@ def test_relay_split_equals_every_cut_on_a_tiny_tour(seed):
             assert brute == math.inf
         else:
             assert found[0] == pytest.approx(brute, rel=1e-9)
+
+
+def test_relay_search_ends_no_longer_than_any_warm_start():
+    """The team hands the relay the one-UAV plans (the lead's, and with
+    two chargers one charging twice as fast): the search keeps the
+    shortest of them and only improves on it (a budget of one
+    evaluation: the flown tours it starts from on its own are longer
+    here, so a warm start ignored fails)."""
+    s = free_scenario("small", 20, seed=3)
+    fast = {**UNBOUND, "rendezvous_max_evals": 600}
+    uav = UAV()
+    twice = uav.replace(recharge=RechargeModel(power=2 * uav.recharge.power))
+    plans = [plan(s, "best", uav=u, **fast) for u in (uav, twice)]
+    warm = tuple(sol for p in plans for sol in warm_from(p))
+    assert len(warm) == 2
+    brief = RendezvousOptions(max_evals=1, polish_evals=0)
+    ctx = RelayContext(s, uav, UGV(), brief, chargers=2)
+    found = relay_mission(
+        s, uav, UGV(), 2, time_limit=600.0, options=brief, warm=warm
+    )
+    assert found is not None
+    for sol in warm:
+        start = relay_split(ctx, ctx.entries(sol))
+        assert start is not None
+        assert found[3] <= start[0] + 1e-6
 
 
 def test_two_uavs_take_the_relay_where_it_is_shorter():

@@ -68,7 +68,11 @@ from .sectors import Team, to_fleet_ids
 from .squad import UavTrack, UgvTrack
 
 #: Labels kept per rendezvous, as a multiple of the one-UAV split's
-#: ``keep_labels`` (a label has two fuels and two times here).
+#: ``keep_labels`` (a label has two fuels and two times here). Halved, the
+#: search runs 3-6 times as many evaluations within a fleet's time limit
+#: but measured no better: on free large 01-05 with two chargers 743.9 min
+#: against 745.4 (within the clock's noise), on road medium-02 with one
+#: charger 294.7 against 288.1.
 KEEP_FACTOR = 2
 
 
@@ -383,10 +387,12 @@ def meeting_places(e: Entries, legs) -> list:
     ]
 
 
-def relay_team(one: Plan, sub, fleet, team: Team, lead, plan_args, ids):
+def relay_team(warm, sub, fleet, team: Team, lead, plan_args, ids):
     """The lead and a UAV like it in relay (:mod:`uavugv.planners.relay`),
-    its search started from the one-UAV plan ``one``; none where no other
-    UAV of the team is like the lead or the UGV carries only one."""
+    its search started from the one-UAV plans ``warm`` too (the lead's
+    ``best``, and with two chargers the fast-charged one's); none where
+    no other UAV of the team is like the lead or the UGV carries only
+    one."""
     uav = fleet.uavs[lead]
     mate = next(
         (i for i in team.uavs if i != lead and fleet.uavs[i] == uav), None
@@ -402,7 +408,7 @@ def relay_team(one: Plan, sub, fleet, team: Team, lead, plan_args, ids):
         time_limit=options.time_limit,
         tour=options.tour,
         options=options.rendezvous,
-        warm=warm_from(one),
+        warm=tuple(sol for one in warm for sol in warm_from(one)),
         leapfrog=options.leapfrog,
     )
     if found is None:

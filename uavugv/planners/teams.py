@@ -16,11 +16,14 @@ UAVs as a team.
    one-UAV ``best`` mission of a UAV that charges ``min(k, c)`` times as
    fast (its recharges stand for a block's side-by-side charges), the
    lead UAV's mission on the far points with the others flying round
-   trips out of the depot, and, with the time these leave, two like UAVs
-   in relay on a meet-anywhere split of their own (one charges while the
-   other flies, :mod:`~uavugv.planners.relay`, its search started from
-   the one-UAV plan). A way
-   that seats more UAVs at once than the UGV's ``carry`` is dropped. The
+   trips out of the depot, and two like UAVs in relay on a meet-anywhere
+   split of their own (one charges while the other flies,
+   :mod:`~uavugv.planners.relay`, its search started from the one-UAV
+   plans too: the lead's, and with ``c >= 2`` the fast-charged one's).
+   The relay's search is the costliest: with one charger it runs last,
+   on the time the others leave; with two, right after the fast-charged
+   mission it starts from, and the depot helpers get what it leaves. A
+   way that seats more UAVs at once than the UGV's ``carry`` is dropped. The
    squad's paper mission is the one the one-UAV ``best`` already planned
    (:func:`~uavugv.planners.paper.shared_paper_plans`), not planned again.
 3. **The fleet plan.** The teams' timelines under the fleet's ids; a UAV
@@ -253,10 +256,12 @@ def _plan_team(
     if several and method == "best" and options:
         options += _shared(one, fleet, team, ids)
     chargers = fleet.chargers[team.ugv]
+    fast = None
     if several and chargers > 1 and method == "best" and _left(deadline) > 0:
-        options += _fast_charged(
+        shared, fast = _fast_charged(
             sub, fleet, team, lead, plan_one, plan_args, ids, _left(deadline)
         )
+        options += shared
     if (
         several
         and method != "ugv-only"
@@ -271,16 +276,22 @@ def _plan_team(
             # one-UAV plan (the others at home) still stands.
             if not options:
                 raise
-    if several and method == "best" and _left(deadline) > 0:
+
+    def helpers():
         ceiling = min(o[1].mission_time for o in options)
         within = _within(plan_args, _left(deadline))
         helped = _helped(sub, fleet, team, lead, plan_one, within, ids)
-        options += [h for h in helped if h[1].mission_time < ceiling]
-    if several and method == "best" and options and _left(deadline) > 0:
-        # Last, with the time the others leave: its search is the
-        # costliest, and where it gets little time the others still stand.
+        return [h for h in helped if h[1].mission_time < ceiling]
+
+    def relay():
         within = _within(plan_args, _left(deadline))
-        options += relay_team(one, sub, fleet, team, lead, within, ids)
+        warm = (one,) if fast is None else (one, fast)
+        return relay_team(warm, sub, fleet, team, lead, within, ids)
+
+    # Two chargers: the helpers measured far behind the fast-charged way.
+    for way in (helpers, relay) if fast is None else (relay, helpers):
+        if several and method == "best" and options and _left(deadline) > 0:
+            options += way()
     # Sharing ways that seat more UAVs at once than the UGV carries are
     # dropped; the one-UAV plan (one rider) always fits.
     carry = fleet.carry[team.ugv]
@@ -439,7 +450,8 @@ def _fast_charged(sub, fleet, team, lead, plan_one, plan_args, ids, left):
     recharges stand for the side-by-side charges of a block of flights
     (:func:`~uavugv.planners.blocks.fly_in_blocks`), so the UGV's route
     and the flights are made for the team's charging, not one UAV's.
-    Within the ``left`` seconds of the fleet's budget."""
+    Within the ``left`` seconds of the fleet's budget. Returns the shared
+    ways and that plan (``[]`` and ``None`` if no search found one)."""
     times = min(len(team.uavs), fleet.chargers[team.ugv])
     uav = fleet.uavs[lead]
     recharge = uav.recharge
@@ -458,8 +470,8 @@ def _fast_charged(sub, fleet, team, lead, plan_one, plan_args, ids, left):
             searches_only=True,
         )
     except InfeasibleError:
-        return []  # neither search found a mission to share
-    return _shared(one, fleet, team, ids, tag="fast-charged")
+        return [], None  # neither search found a mission to share
+    return _shared(one, fleet, team, ids, tag="fast-charged"), one
 
 
 def _within(plan_args: dict, left: float) -> dict:
