@@ -8,6 +8,7 @@ import os
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from uavugv import Fleet, FleetPlan, RoadNetwork, Scenario, verify
 
@@ -56,6 +57,22 @@ def assert_valid(plan):
             seen.update(leg.visits)
     assert seen == set(range(plan.scenario.n_points))
     return report
+
+
+def assert_reuse_costs_as_fresh(split, ctx, e, base) -> None:
+    """A ``split`` of entries ``e`` that reuses ``base`` (the base's
+    entries and fronts) is infeasible where a fresh split is, and
+    otherwise costs the same: run whole with the same legs, stopped early
+    for a cost within a microsecond (the one-UAV and the relay split
+    share the reuse, :mod:`uavugv.planners.reuse`)."""
+    whole = split(ctx, e)
+    if whole is None:
+        assert split(ctx, e, base) is None
+        return
+    again = split(ctx, e, base)
+    quick = split(ctx, e, base, full=False)
+    assert again[0] == whole[0] and again[1] == whole[1]
+    assert quick[0] == pytest.approx(whole[0], abs=1e-6)
 
 
 def without_timings(value):

@@ -10,7 +10,7 @@ import math
 import random
 
 import pytest
-from helpers import UNBOUND, assert_valid
+from helpers import UNBOUND, assert_reuse_costs_as_fresh, assert_valid
 
 from uavugv import free_scenario, plan, road_scenario
 from uavugv.experiments.suites import make_scenario
@@ -207,11 +207,4 @@ def test_relay_split_reusing_a_base_costs_as_a_fresh_one(suite, chargers):
         p = order.pop(rng.randrange(len(order)))
         order.insert(rng.randrange(len(order) + 1), p)
         e = ctx.entries(Solution(tuple(order), base.driven))
-        whole = relay_split(ctx, e)
-        if whole is None:
-            assert relay_split(ctx, e, (e0, fronts)) is None
-            continue
-        again = relay_split(ctx, e, (e0, fronts))
-        quick = relay_split(ctx, e, (e0, fronts), full=False)
-        assert again[0] == whole[0] and again[1] == whole[1]
-        assert quick[0] == pytest.approx(whole[0], abs=1e-6)
+        assert_reuse_costs_as_fresh(relay_split, ctx, e, (e0, fronts))

@@ -4,6 +4,7 @@ tail, the labels before the change, and the time shift of later labels."""
 import random
 
 import pytest
+from helpers import assert_reuse_costs_as_fresh
 
 from uavugv import UAV, UGV
 from uavugv.experiments.suites import make_scenario
@@ -91,11 +92,4 @@ def test_reused_labels_are_the_base_labels_and_cost_as_a_fresh_split(suite):
         # (never the depot's, which holds the start).
         assert all(j < m for j in rendezvous[1:first])
         assert first == len(rendezvous) or rendezvous[first] >= m or first == 1
-        whole = split(ctx, e)
-        if whole is None:
-            assert split(ctx, e, (e0, fronts)) is None
-            continue
-        again = split(ctx, e, (e0, fronts))
-        quick = split(ctx, e, (e0, fronts), full=False)
-        assert again[0] == whole[0] and again[1] == whole[1]
-        assert quick[0] == pytest.approx(whole[0], abs=1e-6)
+        assert_reuse_costs_as_fresh(split, ctx, e, (e0, fronts))
