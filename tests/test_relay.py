@@ -152,6 +152,8 @@ def test_relay_search_ends_no_longer_than_any_warm_start():
     uav = UAV()
     twice = uav.replace(recharge=RechargeModel(power=2 * uav.recharge.power))
     plans = [plan(s, "best", uav=u, **fast) for u in (uav, twice)]
+    for p in plans:
+        assert_valid(p)
     warm = tuple(sol for p in plans for sol in warm_from(p))
     assert len(warm) == 2
     brief = RendezvousOptions(max_evals=1, polish_evals=0)
