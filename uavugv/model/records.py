@@ -358,8 +358,10 @@ class TeamRecord:
         ``fast-charged+...``: the same with the mission of a UAV that
         charges ``min(k, c)`` times as fast; ``relay``: two like UAVs
         taking the legs of a meet-anywhere split in turn, one charging
-        while the other flies, :mod:`uavugv.planners.relay`; otherwise a
-        one-UAV method).
+        while the other flies, :mod:`uavugv.planners.relay`;
+        ``relay+depot``: two like UAVs in relay on the far points, the
+        others helping from the depot, :mod:`uavugv.planners.depot_help`;
+        otherwise a one-UAV method).
     mission_time
         When the team was back at the depot, s.
     """

@@ -15,8 +15,10 @@ UAVs as a team.
    turn, in blocks), with ``c >= 2`` chargers the same ways of flying the
    one-UAV ``best`` mission of a UAV that charges ``min(k, c)`` times as
    fast (its recharges stand for a block's side-by-side charges), the
-   lead UAV's mission on the far points with the others flying round
-   trips out of the depot, and two like UAVs in relay on a meet-anywhere
+   lead UAV's mission on the far points (with three UAVs or more, also
+   the lead and a like UAV in relay there) with the others flying round
+   trips out of the depot (:mod:`~uavugv.planners.depot_help`), and two
+   like UAVs in relay on a meet-anywhere
    split of their own (one charges while the other flies,
    :mod:`~uavugv.planners.relay`, its search started from the one-UAV
    plans too: the lead's, and with ``c >= 2`` the fast-charged one's).
@@ -56,8 +58,6 @@ import time
 from collections.abc import Callable
 from dataclasses import replace
 
-import numpy as np
-
 from ..errors import InfeasibleError, InputError
 from ..model.fleet import Fleet, FleetPlan
 from ..model.ground import Ground
@@ -68,13 +68,14 @@ from ..model.records import FleetDetails, PaperDetails, TeamRecord
 from ..model.scenario import Scenario
 from ..solvers.bounds import mission_lower_bound
 from .blocks import fly_in_blocks, fly_in_turn
+from .depot_help import one_uav_option, time_left, with_depot_helpers, within
 from .pairs import fly_together
 from .paper import shared_paper_plans
 from .processes import in_processes, process_count
 from .relay import relay_team
 from .roads import on_the_finest_road
 from .sectors import Team, divide, sub_scenario, to_fleet_ids
-from .squad import depot_sorties, paper_squad, planning_uav
+from .squad import paper_squad, planning_uav
 
 PlanOne = Callable[..., Plan]
 
@@ -133,7 +134,7 @@ def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
         for k, team in enumerate(sectors):
             # One after another: each team an equal share of what is left
             # (the one-pair plan a team still to come), within the limit.
-            share = max(_left(deadline) / (len(teams) - k), floor)
+            share = max(time_left(deadline) / (len(teams) - k), floor)
             until = time.perf_counter() + share
             planned.append(_plan_team(scenario, fleet, team, *job, until))
     plan = _teams_plan(scenario, fleet, method, planned[: len(sectors)])
@@ -143,7 +144,7 @@ def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
         bound = mission_lower_bound(
             scenario, fleet.uavs[whole.uavs[0]], fleet.ugvs[0]
         )
-        if bound.bound >= plan.mission_time or _left(deadline) < floor:
+        if bound.bound >= plan.mission_time or time_left(deadline) < floor:
             # No plan of that one pair can be faster, or too little time
             # is left to plan it (as in ``best``: with the budget spent,
             # the candidates so far are the answer).
@@ -185,13 +186,9 @@ def _whole_pair(scenario, fleet, team, method, plan_one, plan_args, deadline):
         return None
 
 
-def _left(deadline: float) -> float:
-    return deadline - time.perf_counter()
-
-
 def _wall(deadline: float) -> float:
     """A ``time.perf_counter`` deadline as a ``time.time`` value."""
-    return time.time() + _left(deadline)
+    return time.time() + time_left(deadline)
 
 
 def _teams_plan(scenario, fleet, method, planned) -> FleetPlan:
@@ -235,7 +232,7 @@ def _plan_team(
         return {}, TeamRecord(ugv_id, (), (), "idle", 0.0), [], None
     # Every plan of the team within its deadline; one capped copy of the
     # options for all, so that the squad finds the lead's paper mission.
-    plan_args = _within(plan_args, _left(deadline))
+    plan_args = within(plan_args, time_left(deadline))
     ids = team.points
     sub = sub_scenario(scenario, ids)
     ugv = fleet.ugvs[team.ugv]
@@ -243,29 +240,33 @@ def _plan_team(
         one = plan_one(
             sub, "ugv-only", uav=fleet.uavs[0], ugv=ugv, **plan_args
         )
-        return _from_one(one, fleet, team, None, ids, "ugv-only")
+        return one_uav_option(one, fleet, team, None, ids, "ugv-only")
     # The UAV of most range flies with the UGV; the others help.
     lead = max(team.uavs, key=lambda i: (fleet.uavs[i].range, -i))
     options = []
     if len(team.uavs) == 1 or method in ("best", "ugv-only"):
         one = plan_one(sub, method, uav=fleet.uavs[lead], ugv=ugv, **plan_args)
         options.append(
-            _from_one(one, fleet, team, lead, ids, one.info.chosen or method)
+            one_uav_option(
+                one, fleet, team, lead, ids, one.info.chosen or method
+            )
         )
     several = len(team.uavs) > 1
-    if several and method == "best" and options:
+    searching = several and method == "best"
+    if searching and options:
         options += _shared(one, fleet, team, ids)
     chargers = fleet.chargers[team.ugv]
     fast = None
-    if several and chargers > 1 and method == "best" and _left(deadline) > 0:
+    if searching and chargers > 1 and time_left(deadline) > 0:
+        left = time_left(deadline)
         shared, fast = _fast_charged(
-            sub, fleet, team, lead, plan_one, plan_args, ids, _left(deadline)
+            sub, fleet, team, lead, plan_one, plan_args, ids, left
         )
         options += shared
     if (
         several
         and method != "ugv-only"
-        and (not options or _left(deadline) > 0)
+        and (not options or time_left(deadline) > 0)
     ):
         try:
             options.append(
@@ -279,18 +280,19 @@ def _plan_team(
 
     def helpers():
         ceiling = min(o[1].mission_time for o in options)
-        within = _within(plan_args, _left(deadline))
-        helped = _helped(sub, fleet, team, lead, plan_one, within, ids)
+        helped = with_depot_helpers(
+            sub, fleet, team, lead, plan_one, plan_args, ids, deadline
+        )
         return [h for h in helped if h[1].mission_time < ceiling]
 
     def relay():
-        within = _within(plan_args, _left(deadline))
+        capped = within(plan_args, time_left(deadline))
         warm = (one,) if fast is None else (one, fast)
-        return relay_team(warm, sub, fleet, team, lead, within, ids)
+        return relay_team(warm, sub, fleet, team, lead, capped, ids)
 
     # Two chargers: the helpers measured far behind the fast-charged way.
     for way in (helpers, relay) if fast is None else (relay, helpers):
-        if several and method == "best" and options and _left(deadline) > 0:
+        if searching and options and time_left(deadline) > 0:
             options += way()
     # Sharing ways that seat more UAVs at once than the UGV carries are
     # dropped; the one-UAV plan (one rider) always fits.
@@ -308,65 +310,6 @@ def _riders(legs: dict, ugv_id: str) -> int:
         if leg.mode == Mode.RIDE and leg.ugv == ugv_id
     ]
     return most_at_once(spans)[0]
-
-
-def _helped(sub, fleet, team, lead, plan_one, plan_args, ids):
-    """The lead UAV and the UGV on the points far from the depot, the
-    other UAVs on those near it by round trips out of the depot, where
-    they recharge without the UGV (module docstring of
-    :mod:`uavugv.planners.squad`, :func:`depot_sorties`).
-
-    Tries every point within the helpers' round-trip reach, then the
-    nearer half of them if the helpers would come home last.
-    """
-    helpers = [i for i in team.uavs if i != lead]
-    reach = min(fleet.uavs[i].range for i in helpers) / 2 * (1 - 1e-6)
-    d = np.hypot(*(sub.points - np.asarray(sub.depot)).T)
-    near = [int(j) for j in np.argsort(d, kind="stable") if d[j] <= reach]
-    out = []
-    for share in (near, near[: len(near) // 2]):
-        if not share or len(share) == sub.n_points:
-            continue
-        option = _helped_once(
-            sub, fleet, team, lead, helpers, share, plan_one, plan_args, ids
-        )
-        out.append(option)
-        record = option[1]
-        helper_end = max(
-            (
-                option[0][fleet.uav_ids[i]][-1].t1
-                for i in helpers
-                if option[0].get(fleet.uav_ids[i])
-            ),
-            default=0.0,
-        )
-        if helper_end <= record.mission_time - 1e-9 or len(share) < 2:
-            break
-    return out
-
-
-def _helped_once(
-    sub, fleet, team, lead, helpers, share, plan_one, plan_args, ids
-):
-    rest = [j for j in range(sub.n_points) if j not in set(share)]
-    far = sub_scenario(sub, rest)
-    ugv = fleet.ugvs[team.ugv]
-    one = plan_one(far, "best", uav=fleet.uavs[lead], ugv=ugv, **plan_args)
-    legs, record, stops, road = _from_one(
-        one, fleet, team, lead, [ids[j] for j in rest], "best+depot"
-    )
-    limit = plan_args["options"].sortie.time_limit
-    flown = depot_sorties(
-        sub, share, [fleet.uavs[i] for i in helpers], time_limit=limit
-    )
-    # A helper with no trip (fewer trips than helpers) stays at home.
-    flew = [(i, own) for i, own in zip(helpers, flown) if own]
-    for i, own in flew:
-        legs[fleet.uav_ids[i]] = to_fleet_ids(tuple(own), ids)
-    end = max(leg[-1].t1 for leg in legs.values() if leg)
-    uavs = tuple(fleet.uav_ids[i] for i in (lead, *(i for i, _ in flew)))
-    record = TeamRecord(record.ugv, uavs, tuple(ids), "best+depot", end)
-    return legs, record, stops, road
 
 
 def _squad(sub, fleet, team, method, plan_one, plan_args, ids):
@@ -466,34 +409,9 @@ def _fast_charged(sub, fleet, team, lead, plan_one, plan_args, ids, left):
             "best",
             uav=faster,
             ugv=fleet.ugvs[team.ugv],
-            **_within(plan_args, left),
+            **within(plan_args, left),
             searches_only=True,
         )
     except InfeasibleError:
         return [], None  # neither search found a mission to share
     return _shared(one, fleet, team, ids, tag="fast-charged"), one
-
-
-def _within(plan_args: dict, left: float) -> dict:
-    """``plan_args`` with the time limit capped at the ``left`` seconds
-    of the fleet's budget."""
-    options = plan_args["options"]
-    limit = max(0.01, min(options.time_limit, left))
-    return {**plan_args, "options": options.with_overrides(time_limit=limit)}
-
-
-def _from_one(one: Plan, fleet, team: Team, lead, ids, how: str):
-    """A one-UAV team plan under fleet ids (``lead`` flew; others home)."""
-    ugv_id = fleet.ugv_ids[team.ugv]
-    as_fleet = FleetPlan.from_plan(one)
-    legs = {ugv_id: to_fleet_ids(as_fleet.legs["ugv1"], ids)}
-    used: tuple[str, ...] = ()
-    if lead is not None:
-        uav_legs = tuple(
-            replace(leg, ugv=ugv_id) if leg.ugv else leg
-            for leg in as_fleet.legs["uav1"]
-        )
-        legs[fleet.uav_ids[lead]] = to_fleet_ids(uav_legs, ids)
-        used = (fleet.uav_ids[lead],)
-    record = TeamRecord(ugv_id, used, tuple(ids), how, one.mission_time)
-    return legs, record, list(one.stops), one.scenario.road
