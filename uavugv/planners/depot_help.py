@@ -72,6 +72,37 @@ def with_depot_helpers(
     Tries every point within the helpers' round-trip reach, then the
     nearer half of them if the helpers would come home last; stops where
     the deadline has passed.
+
+    Parameters
+    ----------
+    sub
+        The team's scenario (its points only).
+    fleet
+        The whole fleet.
+    team
+        The team: its UGV, its UAVs (indices into ``fleet.uavs``), its
+        points.
+    lead
+        The UAV that flies the far points with the UGV.
+    plan_one
+        The one-UAV planner, called as ``plan_one(scenario, "best",
+        uav=..., ugv=..., options=...)``.
+    plan_args
+        Keyword arguments for ``plan_one``; ``options`` holds the
+        :class:`~uavugv.planners.options.PlannerOptions`.
+    ids
+        The fleet's point ids of ``sub``'s points.
+    deadline
+        A ``time.perf_counter`` value; no step starts after it, and each
+        is given only the time left when it starts.
+
+    Returns
+    -------
+    list
+        One option per share of near points and way of flying the far
+        ones (``best+depot``, ``relay+depot``): its legs by vehicle id,
+        its :class:`~uavugv.model.records.TeamRecord`, the UGV's stops
+        and its road.
     """
     helpers = [i for i in team.uavs if i != lead]
     reach = min(fleet.uavs[i].range for i in helpers) / 2 * (1 - 1e-6)
