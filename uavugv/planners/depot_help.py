@@ -24,7 +24,7 @@ import numpy as np
 from ..model.fleet import FleetPlan
 from ..model.mission import Plan
 from ..model.records import TeamRecord
-from .relay import relay_team
+from .relay import like_mate, relay_team
 from .sectors import Team, sub_scenario, to_fleet_ids
 from .squad import depot_sorties
 
@@ -115,7 +115,16 @@ def with_depot_helpers(
         if out and time_left(deadline) <= 0:
             break
         found = _helped_once(
-            sub, fleet, team, lead, share, plan_one, plan_args, ids, deadline
+            sub,
+            fleet,
+            team,
+            lead,
+            helpers,
+            share,
+            plan_one,
+            plan_args,
+            ids,
+            deadline,
         )
         out += found
         alone = found[0]
@@ -133,31 +142,30 @@ def with_depot_helpers(
 
 
 def _helped_once(
-    sub, fleet, team, lead, share, plan_one, plan_args, ids, deadline
+    sub, fleet, team, lead, helpers, share, plan_one, plan_args, ids, deadline
 ):
-    """The lead alone on the points not in ``share``, the others flying
-    ``share`` from the depot; and where a like UAV is left to spare, the
-    lead and it in relay there, with one helper fewer."""
-    rest = [j for j in range(sub.n_points) if j not in set(share)]
+    """The lead alone on the points not in ``share``, the ``helpers``
+    flying ``share`` from the depot; and where a like UAV is left to
+    spare, the lead and it in relay there, with one helper fewer."""
+    taken = set(share)
+    rest = [j for j in range(sub.n_points) if j not in taken]
     far = sub_scenario(sub, rest)
     far_ids = [ids[j] for j in rest]
     ugv = fleet.ugvs[team.ugv]
     args = within(plan_args, time_left(deadline))
     one = plan_one(far, "best", uav=fleet.uavs[lead], ugv=ugv, **args)
     alone = one_uav_option(one, fleet, team, lead, far_ids, "best+depot")
-    helpers = [i for i in team.uavs if i != lead]
     limit = plan_args["options"].sortie.time_limit
     out = [_with_helpers(alone, sub, fleet, helpers, share, ids, limit)]
-    uav = fleet.uavs[lead]
-    mate = next((i for i in helpers if fleet.uavs[i] == uav), None)
+    mate = like_mate(fleet, helpers, lead)
     if mate is None or len(helpers) < 2 or time_left(deadline) <= 0:
         return out
     pair = Team(team.ugv, (lead, mate), tuple(far_ids))
     args = within(plan_args, time_left(deadline) * RELAY_SHARE)
     relayed = relay_team((one,), far, fleet, pair, lead, args, far_ids)
+    others = [i for i in helpers if i != mate]
     for legs, record, stops, road in relayed:
         option = (legs, replace(record, method="relay+depot"), stops, road)
-        others = [i for i in helpers if i != mate]
         out.append(
             _with_helpers(option, sub, fleet, others, share, ids, limit)
         )

@@ -387,6 +387,16 @@ def meeting_places(e: Entries, legs) -> list:
     ]
 
 
+def like_mate(fleet, uavs, lead):
+    """The first of ``uavs`` (indices into ``fleet.uavs``), other than
+    ``lead``, that is like the lead and so can fly in relay with it; None
+    where there is none."""
+    return next(
+        (i for i in uavs if i != lead and fleet.uavs[i] == fleet.uavs[lead]),
+        None,
+    )
+
+
 def relay_team(warm, sub, fleet, team: Team, lead, plan_args, ids):
     """The lead and a UAV like it in relay (:mod:`uavugv.planners.relay`),
     its search started from the one-UAV plans ``warm`` too (the lead's
@@ -394,9 +404,7 @@ def relay_team(warm, sub, fleet, team: Team, lead, plan_args, ids):
     no other UAV of the team is like the lead or the UGV carries only
     one."""
     uav = fleet.uavs[lead]
-    mate = next(
-        (i for i in team.uavs if i != lead and fleet.uavs[i] == uav), None
-    )
+    mate = like_mate(fleet, team.uavs, lead)
     if mate is None or fleet.carry[team.ugv] < 2:
         return []
     options = plan_args["options"]
