@@ -175,3 +175,33 @@ def test_best_without_rides_has_none():
     p = plan(s, "best", allow_ride=False, time_limit=30)
     assert_valid(p)
     assert all(leg.mode != "ride" for leg in p.uav_legs)
+
+
+def test_best_with_its_budget_spent_keeps_the_plans_it_has(monkeypatch):
+    """Past the time limit ``best`` keeps the candidates it has rather than
+    start leapfrog (whose tours and splits ran past the limit); with none
+    yet (a fleet's shared mission, searches only) leapfrog still runs."""
+    import uavugv.planners.api as module
+    from uavugv.model.ground import Ground
+    from uavugv.planners.api import _best
+    from uavugv.planners.options import Budget, PlannerOptions
+
+    calls = []
+    real = module.leapfrog
+
+    def recording(*args, **kwargs):
+        calls.append(kwargs["time_limit"])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(module, "leapfrog", recording)
+    ground = Ground.of(free_scenario("small", 12, seed=2))
+    options = PlannerOptions()
+    spent = Budget(-1.0)
+    p = _best(ground, UAV(), UGV(), options, spent)
+    assert calls == []
+    assert p.info.chosen in ("ugv-only", "paper-cp")
+    assert_valid(p)
+    p = _best(ground, UAV(), UGV(), options, spent, searches_only=True)
+    assert calls == [0.01]
+    assert p.info.chosen == "leapfrog"
+    assert_valid(p)

@@ -1,6 +1,7 @@
 """The leapfrog planner: exact split, verified plans, lazy recharges."""
 
 import itertools
+import time
 
 import numpy as np
 import pytest
@@ -111,3 +112,28 @@ def test_recharges_are_partial_and_lazy(model):
         if model == "rate":
             assert leg.fuel1 - leg.fuel0 <= used + 1e-3
         assert leg.fuel0 < used  # charged only because it had to
+
+
+def test_every_tour_call_gets_at_most_the_time_left(monkeypatch):
+    """The deadline caps each tour call, not only the Or-opt search: with
+    three tour calls (a road scenario) and 10 s per call, a search due in
+    2 s gives no call more than 2 s, and the later calls less than the
+    first (the old code gave each of them the full 10 s)."""
+    import uavugv.planners.leapfrog as module
+
+    limits = []
+    real = module.solve_tour
+
+    def recording(d, *, time_limit, **kwargs):
+        limits.append(time_limit)
+        return real(d, time_limit=time_limit, **kwargs)
+
+    monkeypatch.setattr(module, "solve_tour", recording)
+    s = road_scenario("small", "B", seed=5)
+    deadline = time.perf_counter() + 2.0
+    p = leapfrog(Ground.of(s), UAV(), UGV(), time_limit=10, deadline=deadline)
+    assert p is not None
+    assert_valid(p)
+    assert len(limits) == 3
+    assert all(0 < limit <= 2.0 for limit in limits)
+    assert limits[-1] < limits[0]

@@ -319,3 +319,26 @@ def test_the_polish_moves_meetings_where_that_is_shorter():
     assert polish(ctx, found, max_evals=2000, deadline=math.inf)[0] < (
         found[0] - 1.0
     )
+
+
+def test_the_starts_share_their_time_limit(monkeypatch):
+    """The starts' tour calls (a road scenario has three) share one time
+    limit, each given what is left of it, no longer the whole limit each."""
+    import uavugv.planners.rendezvous as module
+
+    limits = []
+    real = module.solve_tour
+
+    def recording(d, *, time_limit, **kwargs):
+        limits.append(time_limit)
+        return real(d, time_limit=time_limit, **kwargs)
+
+    monkeypatch.setattr(module, "solve_tour", recording)
+    monkeypatch.setattr("uavugv.planners.leapfrog.solve_tour", recording)
+    s = make_scenario("road", "small", 2)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions())
+    found = list(starts(ctx, TourOptions(time_limit=10.0), time_limit=2.0))
+    assert len(found) == 8  # four tours, each both ways
+    assert len(limits) == 3
+    assert all(0 < limit <= 2.0 for limit in limits)
+    assert limits[-1] < limits[0]

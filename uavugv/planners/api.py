@@ -243,14 +243,22 @@ def _best(
         except InfeasibleError:
             if not candidates:
                 raise
-    frog = leapfrog(
-        ground,
-        uav,
-        ugv,
-        time_limit=budget.cap(options.tour.time_limit),
-        tour=options.tour,
-        options=options.leapfrog,
-        deadline=budget.deadline,
+    # With the budget spent and a plan in hand, the candidates so far are
+    # the answer (leapfrog's tours and splits would run past the limit);
+    # with none yet (a fleet's shared mission weighs only the searches),
+    # leapfrog still runs, its tour calls cut to what is left.
+    frog = (
+        None
+        if budget.left() <= 0 and candidates
+        else leapfrog(
+            ground,
+            uav,
+            ugv,
+            time_limit=budget.cap(options.tour.time_limit),
+            tour=options.tour,
+            options=options.leapfrog,
+            deadline=budget.deadline,
+        )
     )
     if frog is not None:
         candidates.append(frog)

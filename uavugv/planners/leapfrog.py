@@ -39,7 +39,7 @@ from ..model.mission import Plan
 from ..model.records import SplitDetails
 from ..model.vehicles import UAV, UGV
 from ..solvers.tour import solve_tour
-from .options import LeapfrogOptions, TourOptions
+from .options import Budget, LeapfrogOptions, TourOptions
 from .timeline import MissionBuilder
 
 #: Energy margin kept when checking that a flight fits, J (rounding).
@@ -374,8 +374,9 @@ def leapfrog(
     """The leapfrog mission (module docstring), or ``None`` if infeasible.
 
     ``time_limit`` caps each tour solver call, ``tour`` gives its solution
-    limit, ``options`` the search's own parameters; past ``deadline`` (a
-    ``time.perf_counter`` value) the Or-opt search stops, as a cap.
+    limit, ``options`` the search's own parameters; ``deadline`` (a
+    ``time.perf_counter`` value) caps the tour calls too (each gets at most
+    the time left), and past it the Or-opt search stops.
     """
     s = ground.scenario
     if s.n_points == 0:
@@ -384,8 +385,11 @@ def leapfrog(
     options = options or LeapfrogOptions()
     keep = options.keep_labels
     d = distance_matrix(np.vstack([s.depot, s.points]))
+    # Each of the (up to three) tour calls gets what is left of the time,
+    # not the limit as it stood when the search began.
+    clock = Budget(deadline - time.perf_counter())
     flown = solve_tour(
-        d, time_limit=time_limit, solution_limit=tour.solution_limit
+        d, time_limit=clock.cap(time_limit), solution_limit=tour.solution_limit
     )
     tours = [[k - 1 for k in flown.order[1:]]]
     reach = options.reach_fraction * uav.range
@@ -393,7 +397,12 @@ def leapfrog(
         for sorties in (False, True):
             tours.append(
                 road_first_tour(
-                    ground, d, time_limit, tour.solution_limit, reach, sorties
+                    ground,
+                    d,
+                    clock.cap(time_limit),
+                    tour.solution_limit,
+                    reach,
+                    sorties,
                 )
             )
     best = None

@@ -62,7 +62,7 @@ from .meetings import (
     Solution,
     evaluate,
 )
-from .options import LeapfrogOptions, RendezvousOptions, TourOptions
+from .options import Budget, LeapfrogOptions, RendezvousOptions, TourOptions
 from .timeline import MissionBuilder
 
 
@@ -427,10 +427,14 @@ def starts(
     """Initial solutions: the shortest flown tour with the UAV flying
     everything and with the UGV on its own points, and on a road the UGV's
     road tour with the UAV's points inserted (as in leapfrog, within
-    ``reach_fraction`` of the UAV's range); each in both directions."""
+    ``reach_fraction`` of the UAV's range); each in both directions.
+    ``time_limit`` caps the tour calls together: each gets what is left."""
     s, g = ctx.scenario, ctx.ground
+    clock = Budget(time_limit)
     flown = solve_tour(
-        ctx.flown, time_limit=time_limit, solution_limit=tour.solution_limit
+        ctx.flown,
+        time_limit=clock.cap(time_limit),
+        solution_limit=tour.solution_limit,
     )
     on_road = frozenset(int(p) for p in np.flatnonzero(ctx.can_drive))
     tours = [([k - 1 for k in flown.order[1:]], frozenset())]
@@ -438,8 +442,9 @@ def starts(
         tours.append((tours[0][0], on_road))
         reach = reach_fraction * ctx.uav.range
         for sorties in (False, True):
+            limit = clock.cap(time_limit)
             order = road_first_tour(
-                g, ctx.flown, time_limit, tour.solution_limit, reach, sorties
+                g, ctx.flown, limit, tour.solution_limit, reach, sorties
             )
             tours.append((order, on_road))
     for order, driven in tours:
