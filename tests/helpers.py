@@ -136,3 +136,21 @@ def shared_fleet_plan(one, share, k, chargers):
     legs = {f"uav{i + 1}": own for i, own in enumerate(out[0])}
     legs["ugv1"] = out[1]
     return FleetPlan(one.scenario, fleet, legs, "best", one.info)
+
+
+def record_tour_limits(monkeypatch, *modules) -> list[float]:
+    """The time limit of every tour call the ``modules`` (dotted names)
+    make, in order, each call still solved: ``solve_tour`` replaced there
+    by a recorder."""
+    import uavugv.solvers.tour as tour
+
+    limits: list[float] = []
+    real = tour.solve_tour
+
+    def recording(d, *, time_limit, **kwargs):
+        limits.append(time_limit)
+        return real(d, time_limit=time_limit, **kwargs)
+
+    for module in modules:
+        monkeypatch.setattr(f"{module}.solve_tour", recording)
+    return limits

@@ -5,7 +5,7 @@ import time
 
 import numpy as np
 import pytest
-from helpers import assert_valid
+from helpers import assert_valid, record_tour_limits
 
 from uavugv import UAV, UGV, RechargeModel, free_scenario, road_scenario
 from uavugv.experiments.suites import make_scenario
@@ -119,16 +119,7 @@ def test_every_tour_call_gets_at_most_the_time_left(monkeypatch):
     three tour calls (a road scenario) and 10 s per call, a search due in
     2 s gives no call more than 2 s, and the later calls less than the
     first (the old code gave each of them the full 10 s)."""
-    import uavugv.planners.leapfrog as module
-
-    limits = []
-    real = module.solve_tour
-
-    def recording(d, *, time_limit, **kwargs):
-        limits.append(time_limit)
-        return real(d, time_limit=time_limit, **kwargs)
-
-    monkeypatch.setattr(module, "solve_tour", recording)
+    limits = record_tour_limits(monkeypatch, "uavugv.planners.leapfrog")
     s = road_scenario("small", "B", seed=5)
     deadline = time.perf_counter() + 2.0
     p = leapfrog(Ground.of(s), UAV(), UGV(), time_limit=10, deadline=deadline)

@@ -8,7 +8,7 @@ import random
 
 import numpy as np
 import pytest
-from helpers import assert_valid, line_road
+from helpers import assert_valid, line_road, record_tour_limits
 
 from uavugv import UAV, UGV, RechargeModel, Scenario
 from uavugv.experiments.suites import make_scenario
@@ -324,17 +324,9 @@ def test_the_polish_moves_meetings_where_that_is_shorter():
 def test_the_starts_share_their_time_limit(monkeypatch):
     """The starts' tour calls (a road scenario has three) share one time
     limit, each given what is left of it, no longer the whole limit each."""
-    import uavugv.planners.rendezvous as module
-
-    limits = []
-    real = module.solve_tour
-
-    def recording(d, *, time_limit, **kwargs):
-        limits.append(time_limit)
-        return real(d, time_limit=time_limit, **kwargs)
-
-    monkeypatch.setattr(module, "solve_tour", recording)
-    monkeypatch.setattr("uavugv.planners.leapfrog.solve_tour", recording)
+    limits = record_tour_limits(
+        monkeypatch, "uavugv.planners.rendezvous", "uavugv.planners.leapfrog"
+    )
     s = make_scenario("road", "small", 2)
     ctx = Context(s, UAV(), UGV(), RendezvousOptions())
     found = list(starts(ctx, TourOptions(time_limit=10.0), time_limit=2.0))
