@@ -138,19 +138,21 @@ def shared_fleet_plan(one, share, k, chargers):
     return FleetPlan(one.scenario, fleet, legs, "best", one.info)
 
 
-def record_tour_limits(monkeypatch, *modules) -> list[float]:
-    """The time limit of every tour call the ``modules`` (dotted names)
-    make, in order, each call still solved: ``solve_tour`` replaced there
-    by a recorder."""
-    import uavugv.solvers.tour as tour
+def record_time_limits(monkeypatch, name, *modules) -> list[float]:
+    """The ``time_limit`` of every call of the function ``name`` that the
+    ``modules`` (dotted names, each holding the same function) make, in
+    order, each call still run: the function replaced there by a
+    recorder."""
+    import importlib
 
+    real = getattr(importlib.import_module(modules[0]), name)
     limits: list[float] = []
-    real = tour.solve_tour
 
-    def recording(d, *, time_limit, **kwargs):
+    def recording(*args, time_limit, **kwargs):
         limits.append(time_limit)
-        return real(d, time_limit=time_limit, **kwargs)
+        return real(*args, time_limit=time_limit, **kwargs)
 
     for module in modules:
-        monkeypatch.setattr(f"{module}.solve_tour", recording)
+        assert getattr(importlib.import_module(module), name) is real
+        monkeypatch.setattr(f"{module}.{name}", recording)
     return limits

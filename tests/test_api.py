@@ -4,7 +4,7 @@ handled."""
 
 import numpy as np
 import pytest
-from helpers import SHORT_SEARCH, assert_valid
+from helpers import SHORT_SEARCH, assert_valid, record_time_limits
 
 from uavugv import (
     METHODS,
@@ -181,19 +181,11 @@ def test_best_with_its_budget_spent_keeps_the_plans_it_has(monkeypatch):
     """Past the time limit ``best`` keeps the candidates it has rather than
     start leapfrog (whose tours and splits ran past the limit); with none
     yet (a fleet's shared mission, searches only) leapfrog still runs."""
-    import uavugv.planners.api as module
     from uavugv.model.ground import Ground
     from uavugv.planners.api import _best
     from uavugv.planners.options import Budget, PlannerOptions
 
-    calls = []
-    real = module.leapfrog
-
-    def recording(*args, **kwargs):
-        calls.append(kwargs["time_limit"])
-        return real(*args, **kwargs)
-
-    monkeypatch.setattr(module, "leapfrog", recording)
+    calls = record_time_limits(monkeypatch, "leapfrog", "uavugv.planners.api")
     ground = Ground.of(free_scenario("small", 12, seed=2))
     options = PlannerOptions()
     spent = Budget(-1.0)

@@ -5,7 +5,7 @@ import time
 
 import numpy as np
 import pytest
-from helpers import assert_valid, record_tour_limits
+from helpers import assert_valid, record_time_limits
 
 from uavugv import UAV, UGV, RechargeModel, free_scenario, road_scenario
 from uavugv.experiments.suites import make_scenario
@@ -119,7 +119,9 @@ def test_every_tour_call_gets_at_most_the_time_left(monkeypatch):
     three tour calls (a road scenario) and 10 s per call, a search due in
     2 s gives no call more than 2 s, and the later calls less than the
     first (the old code gave each of them the full 10 s)."""
-    limits = record_tour_limits(monkeypatch, "uavugv.planners.leapfrog")
+    limits = record_time_limits(
+        monkeypatch, "solve_tour", "uavugv.planners.leapfrog"
+    )
     s = road_scenario("small", "B", seed=5)
     deadline = time.perf_counter() + 2.0
     p = leapfrog(Ground.of(s), UAV(), UGV(), time_limit=10, deadline=deadline)

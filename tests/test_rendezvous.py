@@ -8,7 +8,7 @@ import random
 
 import numpy as np
 import pytest
-from helpers import assert_valid, line_road, record_tour_limits
+from helpers import assert_valid, line_road, record_time_limits
 
 from uavugv import UAV, UGV, RechargeModel, Scenario
 from uavugv.experiments.suites import make_scenario
@@ -324,8 +324,11 @@ def test_the_polish_moves_meetings_where_that_is_shorter():
 def test_the_starts_share_their_time_limit(monkeypatch):
     """The starts' tour calls (a road scenario has three) share one time
     limit, each given what is left of it, no longer the whole limit each."""
-    limits = record_tour_limits(
-        monkeypatch, "uavugv.planners.rendezvous", "uavugv.planners.leapfrog"
+    limits = record_time_limits(
+        monkeypatch,
+        "solve_tour",
+        "uavugv.planners.rendezvous",
+        "uavugv.planners.leapfrog",
     )
     s = make_scenario("road", "small", 2)
     ctx = Context(s, UAV(), UGV(), RendezvousOptions())
