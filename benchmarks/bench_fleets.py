@@ -5,7 +5,8 @@ Usage::
 
     python benchmarks/bench_fleets.py [--count 5] [--jobs 2]
         [--suites free road] [--scales medium large]
-        [--fleets 1x1c1 2x1c1 ...] [--name fleets]
+        [--fleets 1x1c1 2x1c1 ...] [--methods paper-cp best]
+        [--name fleets]
 
 Plans ``best`` and ``paper-cp`` with one UAV and one UGV (read back from
 the committed benchmark's plan files, which the same code wrote), 2, 3 and
@@ -50,6 +51,9 @@ def main() -> None:
         help="fleets as {uavs}x{ugvs}c{chargers}, e.g. 2x1c2",
     )
     parser.add_argument("--name", default="fleets")
+    parser.add_argument(
+        "--methods", nargs="+", default=["paper-cp", "best"], help="methods"
+    )
     args = parser.parse_args()
     try:
         fleets = tuple(fleet_of_label(label) for label in args.fleets)
@@ -62,7 +66,7 @@ def main() -> None:
         suites=tuple(args.suites),
         scales=tuple(args.scales),
         count=args.count,
-        methods=("paper-cp", "best"),
+        methods=tuple(args.methods),
         fleets=fleets,
         jobs=args.jobs,
         out="data/results",

@@ -5,10 +5,11 @@ from __future__ import annotations
 
 import time
 
+import numpy as np
 import pytest
 from helpers import UNBOUND, assert_valid, without_timings
 
-from uavugv import free_scenario, plan, road_scenario
+from uavugv import Scenario, free_scenario, plan, road_scenario
 from uavugv.errors import InfeasibleError
 from uavugv.model.fleet import Fleet
 from uavugv.planners import teams as teams_module
@@ -171,3 +172,49 @@ def test_a_one_pair_plan_that_finds_nothing_leaves_the_sectors(scenario):
     )
     assert_valid(p)
     assert [t.ugv for t in p.info.details.teams] == ["ugv1", "ugv2"]
+
+
+def test_two_chargers_leave_the_relay_half_the_time(monkeypatch):
+    """With two chargers the depot helpers run before the relay and take
+    at most ``HELPERS_SHARE`` of the time left; the relay comes last, on
+    what they leave (it once ran first and took all the time, and the
+    helpers, which win medium plans, never ran)."""
+    rng = np.random.default_rng(5)
+    near = rng.uniform(-3000.0, 3000.0, size=(4, 2))
+    far = rng.uniform(9000.0, 22000.0, size=(8, 2))
+    scenario = Scenario((0.0, 0.0), np.vstack([near, far]))
+    calls = []
+
+    def record(name, function, at):
+        def timed(*args):
+            start = time.perf_counter()
+            calls.append((name, start, at(args, start)))
+            return function(*args)
+
+        monkeypatch.setattr(teams_module, name, timed)
+
+    # The helpers' deadline, and the relay's time limit, in seconds left.
+    record(
+        "with_depot_helpers",
+        teams_module.with_depot_helpers,
+        lambda args, start: args[-1] - start,
+    )
+    record(
+        "relay_team",
+        teams_module.relay_team,
+        lambda args, start: args[-2]["options"].time_limit,
+    )
+    limit = 60.0
+    deadline = time.perf_counter() + limit
+    p = plan(
+        scenario, "best", uavs=2, chargers=2, **{**FAST, "time_limit": limit}
+    )
+    assert_valid(p)
+    assert [name for name, _, _ in calls] == [
+        "with_depot_helpers",
+        "relay_team",
+    ]
+    (_, start, given), (_, relay_start, relay_given) = calls
+    # A millisecond for the clock between a step's cap and its call.
+    assert given <= (deadline - start) * teams_module.HELPERS_SHARE + 1e-3
+    assert relay_given <= deadline - relay_start + 1e-3

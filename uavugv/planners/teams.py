@@ -22,9 +22,10 @@ UAVs as a team.
    split of their own (one charges while the other flies,
    :mod:`~uavugv.planners.relay`, its search started from the one-UAV
    plans too: the lead's, and with ``c >= 2`` the fast-charged one's).
-   The relay's search is the costliest: with one charger it runs last,
-   on the time the others leave; with two, right after the fast-charged
-   mission it starts from, and the depot helpers get what it leaves. A
+   The relay's search is the costliest: it runs last, on the time the
+   others leave; with two chargers the depot helpers before it take half
+   the time left at most (the relay wins most large plans there, the
+   helpers medium ones, where more points lie within their reach). A
    way that seats more UAVs at once than the UGV's ``carry`` is dropped. The
    squad's paper mission is the one the one-UAV ``best`` already planned
    (:func:`~uavugv.planners.paper.shared_paper_plans`), not planned again.
@@ -78,6 +79,10 @@ from .sectors import Team, divide, sub_scenario, to_fleet_ids
 from .squad import paper_squad, planning_uav
 
 PlanOne = Callable[..., Plan]
+
+#: With two chargers or more, the share of the time left that the depot
+#: helpers may take before the relay (which gets the rest).
+HELPERS_SHARE = 0.5
 
 
 def plan_fleet(
@@ -280,8 +285,12 @@ def _plan_team(
 
     def helpers():
         ceiling = min(o[1].mission_time for o in options)
+        # With two chargers the relay still to come wins most large plans:
+        # it keeps half the time left at least.
+        share = 1.0 if fast is None else HELPERS_SHARE
+        until = time.perf_counter() + time_left(deadline) * share
         helped = with_depot_helpers(
-            sub, fleet, team, lead, plan_one, plan_args, ids, deadline
+            sub, fleet, team, lead, plan_one, plan_args, ids, until
         )
         return [h for h in helped if h[1].mission_time < ceiling]
 
@@ -290,8 +299,7 @@ def _plan_team(
         warm = (one,) if fast is None else (one, fast)
         return relay_team(warm, sub, fleet, team, lead, capped, ids)
 
-    # Two chargers: the helpers measured far behind the fast-charged way.
-    for way in (helpers, relay) if fast is None else (relay, helpers):
+    for way in (helpers, relay):
         if searching and options and time_left(deadline) > 0:
             options += way()
     # Sharing ways that seat more UAVs at once than the UGV carries are
