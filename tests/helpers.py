@@ -35,6 +35,16 @@ SHORT_SEARCH = {"rendezvous_max_evals": 6000}
 TIMINGS = frozenset({"seconds", "compute_time"})
 
 
+def near_and_far_scenario() -> Scenario:
+    """Four points within a depot helper's round trip of the depot, eight
+    beyond it (a UAV's range is 14.6 km): the depot helpers' and the
+    relay's scenario."""
+    rng = np.random.default_rng(5)
+    near = rng.uniform(-3000.0, 3000.0, size=(4, 2))
+    far = rng.uniform(9000.0, 22000.0, size=(8, 2))
+    return Scenario((0.0, 0.0), np.vstack([near, far]))
+
+
 def assert_valid(plan):
     """The plan passes the verifier, visits every point, and is no shorter
     than the lower bound it records (every plan a test makes checks the

@@ -6,11 +6,10 @@ from __future__ import annotations
 
 import time
 
-import numpy as np
 import pytest
-from helpers import UNBOUND, assert_valid
+from helpers import UNBOUND, assert_valid, near_and_far_scenario
 
-from uavugv import Scenario, plan
+from uavugv import plan
 from uavugv.model.fleet import Fleet, FleetPlan
 from uavugv.model.legs import Leg, Mode
 from uavugv.model.vehicles import UAV, UGV
@@ -23,12 +22,7 @@ FAST = {**UNBOUND, "rendezvous_max_evals": 3000}
 
 @pytest.fixture(scope="module")
 def near_and_far():
-    """Four points within a helper's round trip of the depot, eight
-    beyond it (a UAV's range is 14.6 km)."""
-    rng = np.random.default_rng(5)
-    near = rng.uniform(-3000.0, 3000.0, size=(4, 2))
-    far = rng.uniform(9000.0, 22000.0, size=(8, 2))
-    return Scenario((0.0, 0.0), np.vstack([near, far]))
+    return near_and_far_scenario()
 
 
 def _one(sub, method, *, uav, ugv, options, searches_only=False):

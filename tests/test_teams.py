@@ -5,11 +5,15 @@ from __future__ import annotations
 
 import time
 
-import numpy as np
 import pytest
-from helpers import UNBOUND, assert_valid, without_timings
+from helpers import (
+    UNBOUND,
+    assert_valid,
+    near_and_far_scenario,
+    without_timings,
+)
 
-from uavugv import Scenario, free_scenario, plan, road_scenario
+from uavugv import free_scenario, plan, road_scenario
 from uavugv.errors import InfeasibleError
 from uavugv.model.fleet import Fleet
 from uavugv.planners import teams as teams_module
@@ -179,10 +183,7 @@ def test_two_chargers_leave_the_relay_half_the_time(monkeypatch):
     at most ``HELPERS_SHARE`` of the time left; the relay comes last, on
     what they leave (it once ran first and took all the time, and the
     helpers, which win medium plans, never ran)."""
-    rng = np.random.default_rng(5)
-    near = rng.uniform(-3000.0, 3000.0, size=(4, 2))
-    far = rng.uniform(9000.0, 22000.0, size=(8, 2))
-    scenario = Scenario((0.0, 0.0), np.vstack([near, far]))
+    scenario = near_and_far_scenario()
     calls = []
 
     def record(name, function, at):
