@@ -227,8 +227,9 @@ def test_several_ugvs_share_the_walk():
 
 def test_reach_is_the_bound_on_a_road_with_points_along_it():
     """On a large road scenario whose points are the road's nodes (type A),
-    the reach bound is the largest part."""
+    the reach bound is the largest part but for the arm bound
+    (:mod:`uavugv.solvers.arms`), which the tree's straight arms allow."""
     s = make_scenario("road", "large", 1)
     bound = mission_lower_bound(s, UAV(), UGV())
     assert bound.reach > max(bound.standing, bound.tour, bound.farthest)
-    assert bound.bound == bound.reach
+    assert bound.bound == max(bound.reach, bound.arms)

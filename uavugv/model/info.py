@@ -53,7 +53,9 @@ class LowerBound:
     maximum ``bound`` and, for one UAV and one UGV, the standing bound
     (:mod:`uavugv.solvers.standing`; 0 for fleets and for plan files
     written before it, which have none) and the reach bound
-    (:mod:`uavugv.solvers.reach`; 0 in plan files written before it)."""
+    (:mod:`uavugv.solvers.reach`; 0 in plan files written before it) and
+    the arm bound (:mod:`uavugv.solvers.arms`; 0 where it does not apply
+    and in plan files written before it)."""
 
     farthest: float
     work: float
@@ -61,6 +63,7 @@ class LowerBound:
     bound: float
     standing: float = 0.0
     reach: float = 0.0
+    arms: float = 0.0
 
     def to_dict(self) -> dict:
         return {
@@ -69,6 +72,7 @@ class LowerBound:
             "tour": self.tour,
             "standing": self.standing,
             "reach": self.reach,
+            "arms": self.arms,
             "bound": self.bound,
         }
 
@@ -168,6 +172,7 @@ class PlanInfo:
                     float(bound["bound"]),
                     float(bound.get("standing", 0.0)),
                     float(bound.get("reach", 0.0)),
+                    float(bound.get("arms", 0.0)),
                 )
             )
             gap = work.pop("gap", None)

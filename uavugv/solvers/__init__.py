@@ -9,7 +9,9 @@
 - :mod:`~uavugv.solvers.bounds`: a lower bound on any mission;
   :mod:`~uavugv.solvers.standing` its standing part (a linear programme),
   :mod:`~uavugv.solvers.reach` its reach part (how far the UGVs must
-  drive), :mod:`~uavugv.solvers.held_karp` the tour bound all use.
+  drive), :mod:`~uavugv.solvers.arms` its arm part (what a UAV can save
+  the UGV at the ends of a tree road's straight arms),
+  :mod:`~uavugv.solvers.held_karp` the tour bound all use.
 - :mod:`~uavugv.solvers.routing`: search parameters shared by the
   routing models.
 

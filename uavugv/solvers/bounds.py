@@ -63,6 +63,11 @@ drive the reach bound's walk forces on the UGV and the off-road flight.
 **Reach.** And the reach bound (:mod:`uavugv.solvers.reach`): every point
 lies within half a UAV's range of a UGV's way, which on a road network
 with far-flung points makes the UGVs drive far.
+
+**Arms.** For one UAV and one UGV on a tree-shaped road, also the arm
+bound (:mod:`uavugv.solvers.arms`): the UGV drives the tree twice but for
+the far ends of its straight arms, and a flight of ``l`` saves it at most
+``l (1 / v_g - 1 / v_a)`` there.
 """
 
 from __future__ import annotations
@@ -74,6 +79,7 @@ from ..model.ground import Ground
 from ..model.info import LowerBound
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV, RechargeModel
+from .arms import arm_bound
 from .held_karp import ascent_steps, held_karp_ascent
 from .reach import reach_walk, walk_time
 from .standing import Crew, standing_bound
@@ -217,13 +223,19 @@ def fleet_lower_bound(
             ),
         )
     drive = walk_time(walks, ugvs)
+    arms = 0.0
+    if k == 1 and len(ugvs) == 1:
+        arms = arm_bound(
+            scenario, uavs[0], ugvs[0], rho, off_road_flight(scenario)
+        )
     return LowerBound(
         farthest,
         work,
         tour,
-        max(farthest, work, tour, stand, drive),
+        max(farthest, work, tour, stand, drive, arms),
         stand,
         drive,
+        arms,
     )
 
 
