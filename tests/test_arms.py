@@ -85,15 +85,26 @@ def test_arms_that_are_bent_short_or_near_other_road_are_left_out():
     # Two arms 20 degrees apart: each leaf within 10.6 km of the other arm.
     s, _ = _arms(4000.0, [(13_000.0, 10.0), (13_000.0, -10.0)])
     assert _bound(s) == 0.0
-    # A bend: the second arm's last node moved 800 m off its line.
+    # A bend: the second arm's last node moved 800 m off its line. The arm
+    # still counts, its saving taken twice its bend's drive longer.
     s, _ = _arms(4000.0, [straight, (13_000.0, -60.0)])
     nodes = s.road.nodes.copy()
     nodes[-1] += (0.0, -800.0)
     points = s.points.copy()
     points[-1] = nodes[-1]
     bent = Scenario(s.depot, points, RoadNetwork(nodes, s.road.edges))
-    assert _bound(bent) == pytest.approx(short, abs=5)
-    assert _bound(bent) < _bound(s)
+    edges = nodes[bent.road.edges]
+    length = np.hypot(*(edges[:, 0] - edges[:, 1]).T).sum()
+    arm = nodes[[-1, *range(len(nodes) - 2, len(nodes) - 14, -1), 0]]
+    arm[-1] = (0.0, 0.0)  # the hub
+    along = np.concatenate(
+        ([0.0], np.cumsum(np.hypot(*np.diff(arm, axis=0).T)))
+    )
+    bend = np.max(along - np.hypot(*(arm - arm[0]).T))
+    assert 0 < bend < 800
+    saved = 2 * C * UAV_.range - UAV_.usable_energy / RHO
+    expected = (2 * length - 2 * bend) / UGV_.speed - saved
+    assert _bound(bent) == pytest.approx(expected, abs=5)
 
 
 def test_no_arm_bound_on_a_ring_or_without_a_road():
