@@ -1,5 +1,8 @@
 """How far the committed ``best`` plans on type A road scenarios are from
-what one flight to each arm's tip can save: an estimate, not a bound.
+what one flight to each arm's tip can save, and from the arm bound
+(:mod:`uavugv.solvers.arms`), which proves that estimate a lower bound
+wherever its conditions hold; with the road suite's gaps to the lower
+bound before and with the arm bound.
 
 Usage::
 
@@ -31,6 +34,15 @@ arms so far apart that no flight serves two of them, and the depot too
 far for a recharge there mid-mission: true of the large scenarios (arms
 13-25 km, trunk 5-19 km), not of every smaller one, where ``best`` beats
 the estimate by flying from one arm to the other.
+
+The arm bound turns this into a proof, for any plan, wherever each arm is
+longer than ``R (1 + v_g / v_a) / 2`` (10.6 km), the rest of the road
+lies that far from its tip and the tips lie farther apart than ``R``
+(the UGV can then neither leave the arm during the tip's flight nor
+reach the tip more cheaply from elsewhere); it is 0 where no arm
+qualifies. The last table weighs every road plan of the committed
+benchmark against its bound then (``lower_bound_min``) and against the
+bound of today's code, the arm bound included.
 """
 
 from __future__ import annotations
@@ -43,6 +55,7 @@ import numpy as np
 
 from uavugv.experiments.suites import load
 from uavugv.model.vehicles import UAV, UGV
+from uavugv.solvers.bounds import mission_lower_bound
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -77,24 +90,41 @@ def main() -> None:
     uav, ugv = UAV(), UGV()
     table = (ROOT / "data/results/benchmark.csv").read_text()
     rows = list(csv.DictReader(table.splitlines()))
-    mission = {
-        (r["scale"], r["scenario"], r["method"]): 60
-        * float(r["mission_time_min"])
+    road = [
+        r
         for r in rows
         if r["suite"] == "road"
         and r["fleet"] == "1x1c1"
         and r["recharge"] == "rate"
         and r["mission_time_min"]  # type B: no UGV-alone mission
+    ]
+    mission = {
+        (r["scale"], r["scenario"], r["method"]): 60
+        * float(r["mission_time_min"])
+        for r in road
+    }
+    then = {
+        (r["scale"], r["scenario"]): 60 * float(r["lower_bound_min"])
+        for r in road
+        if r["method"] == "best"
+    }
+    now = {
+        key: mission_lower_bound(
+            load(ROOT / f"data/scenarios/road/{key[1]}.json"), uav, ugv
+        )
+        for key in then
     }
     lines = [
         "# Type A roads: `best` against one flight to each arm's tip",
         "",
         "Written by `benchmarks/road_arms.py` from the committed benchmark"
-        " (rate model); the estimate is the script's docstring's, minutes.",
+        " (rate model); the estimate is the script's docstring's, the arm"
+        " bound `uavugv.solvers.arms`'s (n/a where no arm qualifies),"
+        " minutes.",
         "",
         "| scenario | arms (km) | tips apart (km) | ugv-only | estimate "
-        "| best | best - estimate |",
-        "|---|---|---|---|---|---|---|",
+        "| arm bound | best | best - estimate |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     kept = []
     for scale in ("small", "medium", "large"):
@@ -107,10 +137,12 @@ def main() -> None:
             lengths, apart = arms(s)
             kept.append((apart, best, guess))
             both = " / ".join(f"{a / 1000:.1f}" for a in lengths)
+            proved = now[(scale, name)].arms
+            bound = f"{proved / 60:.1f}" if proved > 0 else "n/a"
             lines.append(
                 f"| road {name} | {both} | {apart / 1000:.1f} | "
                 f"{alone / 60:.1f} | "
-                f"{guess / 60:.1f} | {best / 60:.1f} | "
+                f"{guess / 60:.1f} | {bound} | {best / 60:.1f} | "
                 f"{(best - guess) / 60:+.1f} |"
             )
     apart_far = [
@@ -126,8 +158,39 @@ def main() -> None:
             f"at most from the estimate; means: `best` {mean[0]:.1f}, "
             f"estimate {mean[1]:.1f} min.",
         ]
+    lines += ["", *_gaps(mission, then, now)]
     args.out.write_text("\n".join(lines) + "\n")
     print(args.out)
+
+
+def _gaps(mission, then, now) -> list[str]:
+    """The mean gap of ``best`` to the lower bound per scale and road type:
+    the committed benchmark's bound (``then``) and today's (``now``)."""
+    out = [
+        "## Gap of `best` to the lower bound, road suite",
+        "",
+        "Mean over the five scenarios of each type (A: 01, 03, ...; B: 02,"
+        " 04, ...), %: the committed benchmark's bound, and the bound"
+        " today (the arm bound included); the largest gap in brackets.",
+        "",
+        "| scale | type | benchmark's bound | today's bound |",
+        "|---|---|---|---|",
+    ]
+    for scale in ("small", "medium", "large"):
+        for kind, first in (("A", 1), ("B", 2)):
+            keys = [(scale, f"{scale}-{k:02d}") for k in range(first, 11, 2)]
+            cells = []
+            for bound in (
+                lambda key: then[key],
+                lambda key: now[key].bound,
+            ):
+                gaps = [
+                    100 * (1 - bound(key) / mission[(*key, "best")])
+                    for key in keys
+                ]
+                cells.append(f"{np.mean(gaps):.1f} ({max(gaps):.1f})")
+            out.append(f"| {scale} | {kind} | {cells[0]} | {cells[1]} |")
+    return out
 
 
 if __name__ == "__main__":
