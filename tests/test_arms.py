@@ -168,3 +168,36 @@ def test_arm_bound_is_the_bound_on_the_large_road_suite_tree():
     whole = 2 * total / UGV_.speed
     assert bound.bound == bound.arms
     assert whole - bound.arms < 0.6 * (whole - bound.reach)
+
+
+def _random_fork(seed):
+    """One to three arms of 10.5-16 km at random angles from a hub up to
+    6 km from the depot, nodes every 0.8-3 km, up to four points scattered
+    off the road near random nodes; at most 40 points."""
+    rng = np.random.default_rng(seed)
+    count = rng.integers(1, 4)
+    arms = [
+        (rng.uniform(10.5e3, 16e3), a) for a in rng.uniform(-180, 180, count)
+    ]
+    s, _ = _arms(rng.uniform(0, 6000), arms, spacing=rng.uniform(800, 3000))
+    points = s.points
+    off = rng.integers(0, 5)
+    if off:
+        near = points[rng.integers(0, len(points), off)]
+        points = np.vstack([points, near + rng.normal(0, 2500, (off, 2))])
+    if len(points) > 40:
+        points = points[np.sort(rng.choice(len(points), 40, replace=False))]
+    return s.replace(points=points)
+
+
+@pytest.mark.parametrize("seed", [2, 3, 8])
+def test_arm_bound_below_best_on_random_forks(seed):
+    """Forks where the bound comes within a few minutes of ``best`` (the
+    three seeds where it is tightest of the first thirty, 0.98-0.997 of
+    the plan), points off the road
+    among them: still below the plan."""
+    s = _random_fork(seed)
+    bound = _bound(s)
+    best = plan(s, "best", time_limit=8)
+    assert_valid(best)
+    assert 0.9 * best.mission_time < bound <= best.mission_time
