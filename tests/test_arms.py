@@ -193,9 +193,8 @@ def _random_fork(seed):
 @pytest.mark.parametrize("seed", [2, 3, 8])
 def test_arm_bound_below_best_on_random_forks(seed):
     """Forks where the bound comes within a few minutes of ``best`` (the
-    three seeds where it is tightest of the first thirty, 0.98-0.997 of
-    the plan), points off the road
-    among them: still below the plan."""
+    three seeds of the first thirty where it is tightest, 0.98-0.997 of
+    the plan), points off the road among them: still below the plan."""
     s = _random_fork(seed)
     bound = _bound(s)
     best = plan(s, "best", time_limit=8)
