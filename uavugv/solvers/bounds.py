@@ -139,8 +139,8 @@ def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
     Returns
     -------
     LowerBound
-        ``farthest``, ``work``, ``tour``, ``standing`` and ``bound`` (their
-        maximum).
+        ``farthest``, ``work``, ``tour``, ``standing``, ``reach``, ``arms``
+        and ``bound`` (their maximum).
     """
     return fleet_lower_bound(scenario, (uav,), (ugv,))
 
@@ -181,7 +181,9 @@ def fleet_lower_bound(
     UAV), with the reach bound's walk if ``reach``; 0 otherwise.
     **Reach** (only if ``reach``: it searches the road from every point):
     the reach bound (:mod:`uavugv.solvers.reach`), for any fleet; 0
-    otherwise.
+    otherwise. **Arms** (only if ``reach``, and for one UAV and one UGV:
+    its argument follows one UAV's flights): the arm bound
+    (:mod:`uavugv.solvers.arms`); 0 otherwise.
     With one UAV and one UGV these are the module docstring's bounds.
     """
     if scenario.n_points == 0:
@@ -224,7 +226,7 @@ def fleet_lower_bound(
         )
     drive = walk_time(walks, ugvs)
     arms = 0.0
-    if k == 1 and len(ugvs) == 1:
+    if reach and k == 1 and len(ugvs) == 1:
         arms = arm_bound(
             scenario, uavs[0], ugvs[0], rho, off_road_flight(scenario)
         )
