@@ -51,7 +51,7 @@ at different times, so the UGV's stands during them add up, and add to
 its stands while the UAV recharges on it, at least ``(e L_f - F) / rho``
 for a flight of ``L_f`` in all (the UAV starts full). The UAV flies at
 least the lengths ``l_A`` of those flights and at least the off-road
-flight ``D_off`` (:func:`~uavugv.solvers.bounds.off_road_flight`). So
+flight ``D_off`` (:func:`~uavugv.solvers.bounds.off_road_flight`). So::
 
     T >= (2 L - 2 |rest|) / v_g - sum_A s_A
          + max(0, (e max(sum_A l_A, D_off) - F) / rho)
