@@ -1,5 +1,6 @@
-"""Plane geometry used everywhere: polyline lengths, distance matrices and
-the one tolerance that makes two places the same place.
+"""Plane geometry used everywhere: polyline lengths, distance matrices, the
+distance to segments, and the one tolerance that makes two places the
+same place.
 
 Lengths are metres.
 """
@@ -33,6 +34,19 @@ def distance_matrix(a, b=None) -> np.ndarray:
     b = a if b is None else np.asarray(b, dtype=float).reshape(-1, 2)
     diff = a[:, None, :] - b[None, :, :]
     return np.hypot(diff[..., 0], diff[..., 1])
+
+
+def distance_to_segments(points, a, b) -> np.ndarray:
+    """(len(points),) distance from each point to the nearest of the
+    segments ``a[k]``-``b[k]``, m (at least one segment)."""
+    points = np.asarray(points, dtype=float).reshape(-1, 2)
+    ab = b - a
+    length2 = np.maximum((ab * ab).sum(axis=1), 1e-12)
+    rel = points[:, None, :] - a[None, :, :]
+    t = np.clip((rel * ab[None]).sum(axis=2) / length2, 0.0, 1.0)
+    foot = a[None] + t[..., None] * ab[None]
+    gap = np.hypot(*(points[:, None, :] - foot).transpose(2, 0, 1))
+    return gap.min(axis=1)
 
 
 def points_at(points, place) -> list[int]:

@@ -72,9 +72,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model.geometry import SAME_PLACE
+from ..model.geometry import SAME_PLACE, distance_to_segments
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
+from .reach import _bridges
 
 #: Metres each arm's saving is taken long: visits and places count within
 #: SAME_PLACE, and a millimetre for rounding.
@@ -102,22 +103,28 @@ def arm_bound(
     nodes, edges = road.nodes, road.edges
     n = len(nodes)
     depot = scenario.depot_node
+    first, _, bridges = _bridges(n, edges, depot)
     if (
         len(edges) != n - 1
+        or (first < 0).any()  # with n - 1 edges, connected: a tree
         or np.hypot(*(nodes[depot] - scenario.depot)) > SAME_PLACE
-        or not _connected(n, edges)
     ):
         return 0.0
+    # Every edge of a tree is a bridge: (edge, near node, far node), the
+    # near node the far one's parent towards the depot.
+    parent, up = np.full(n, -1), np.full(n, -1)
+    for k, near, far in bridges:
+        parent[far], up[far] = near, k
     lengths = np.hypot(*(nodes[edges[:, 0]] - nodes[edges[:, 1]]).T)
     total = float(lengths.sum())
     v_a, v_g = uav.speed, ugv.speed
     c = 1.0 / v_g - 1.0 / v_a
     reach = uav.range
     apart = reach * (1.0 + v_g / v_a) / 2.0
-    arms = _good_arms(scenario, lengths, reach, apart)
+    arms = _good_arms(scenario, lengths, parent, up, reach, apart)
     if not arms:
         return 0.0
-    kept = _subtree(n, edges, lengths, depot, [arm[0] for arm in arms])
+    kept = _subtree(lengths, parent, up, depot, [arm[0] for arm in arms])
     arm_length = sum(arm[1] for arm in arms)
     rest = total - kept - arm_length
     # Each arm's flight: at most R, and no longer than its saving can use.
@@ -136,47 +143,30 @@ def arm_bound(
     return max(0.0, (2.0 * (total - rest)) / v_g - best - slack)
 
 
-def _connected(n: int, edges: np.ndarray) -> bool:
-    parent = list(range(n))
-
-    def root(i: int) -> int:
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    for a, b in edges.tolist():
-        parent[root(a)] = root(b)
-    return len({root(i) for i in range(n)}) == 1
-
-
-def _good_arms(scenario: Scenario, lengths, reach: float, apart: float):
+def _good_arms(scenario: Scenario, lengths, parent, up, reach, apart):
     """The good arms (module docstring) as (h, length, leaf, bend): the
-    node it hangs from, its length, its leaf and its bend, m."""
+    node it hangs from, its length, its leaf and its bend, m; ``parent``
+    and ``up`` give each node's parent towards the depot and the edge to
+    it."""
     road = scenario.road
     nodes, edges = road.nodes, road.edges
-    n = len(nodes)
-    around: list[list[tuple[int, int]]] = [[] for _ in range(n)]
-    for k, (a, b) in enumerate(edges.tolist()):
-        around[a].append((b, k))
-        around[b].append((a, k))
+    degree = np.bincount(edges.ravel(), minlength=len(nodes))
     depot = scenario.depot_node
-    is_point = np.zeros(n, dtype=bool)
+    is_point = np.zeros(len(nodes), dtype=bool)
     at = scenario.point_nodes
     is_point[at[at >= 0]] = True
     arms = []
-    for leaf in range(n):
-        if len(around[leaf]) != 1 or leaf == depot or not is_point[leaf]:
+    for leaf in np.flatnonzero((degree == 1) & is_point).tolist():
+        if leaf == depot:
             continue
-        path, used = [leaf], []
-        prev, here = -1, leaf
+        # From the leaf towards the depot, to the first node that branches
+        # or is the depot's.
+        path, used, here = [leaf], [], leaf
         while True:
-            step = [(m, k) for m, k in around[here] if m != prev]
-            m, k = step[0]
-            path.append(m)
-            used.append(k)
-            prev, here = here, m
-            if len(around[here]) != 2 or here == depot:
+            used.append(int(up[here]))
+            here = int(parent[here])
+            path.append(here)
+            if degree[here] != 2 or here == depot:
                 break
         length = float(lengths[used].sum())
         bend = _bend(nodes[path])
@@ -212,35 +202,18 @@ def _far(nodes, edges, used, leaf: int, apart: float) -> bool:
     off[used] = False
     if not off.any():
         return True
-    a = nodes[edges[off, 0]]
-    b = nodes[edges[off, 1]]
-    p = nodes[leaf]
-    ab = b - a
-    length2 = np.maximum((ab * ab).sum(axis=1), 1e-12)
-    t = np.clip(((p - a) * ab).sum(axis=1) / length2, 0.0, 1.0)
-    gap = np.hypot(*(p - (a + t[:, None] * ab)).T)
-    return bool(gap.min() > apart + 2 * SAME_PLACE)
+    a, b = nodes[edges[off, 0]], nodes[edges[off, 1]]
+    gap = distance_to_segments(nodes[leaf], a, b)[0]
+    return bool(gap > apart + 2 * SAME_PLACE)
 
 
-def _subtree(n, edges, lengths, depot: int, ends) -> float:
+def _subtree(lengths, parent, up, depot: int, ends) -> float:
     """The length of the least subtree of the tree holding the depot and
-    every node of ``ends``, m."""
-    around: list[list[tuple[int, int]]] = [[] for _ in range(n)]
-    for k, (a, b) in enumerate(edges.tolist()):
-        around[a].append((b, k))
-        around[b].append((a, k))
-    up = [-1] * n  # the edge towards the depot
-    parent = [-1] * n
-    order, seen = [depot], {depot}
-    for here in order:
-        for m, k in around[here]:
-            if m not in seen:
-                seen.add(m)
-                parent[m], up[m] = here, k
-                order.append(m)
+    every node of ``ends`` (``parent`` and ``up`` as for
+    :func:`_good_arms`), m."""
     kept: set[int] = set()
     for end in ends:
         while end != depot and up[end] not in kept:
-            kept.add(up[end])
-            end = parent[end]
+            kept.add(int(up[end]))
+            end = int(parent[end])
     return float(sum(lengths[k] for k in kept))

@@ -74,7 +74,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model.geometry import SAME_PLACE, distance_matrix
+from ..model.geometry import SAME_PLACE, distance_matrix, distance_to_segments
 from ..model.ground import Ground
 from ..model.info import LowerBound
 from ..model.scenario import Scenario
@@ -97,17 +97,11 @@ def held_karp_bound(xy: np.ndarray, iterations: int = 150) -> float:
 
 def distance_to_road(points: np.ndarray, road) -> np.ndarray:
     """(n,) distance from each point to the nearest road edge, m."""
+    if not len(road.edges):
+        return distance_matrix(points, road.nodes).min(axis=1)
     a = road.nodes[road.edges[:, 0]]
     b = road.nodes[road.edges[:, 1]]
-    ab = b - a
-    length2 = np.maximum((ab * ab).sum(axis=1), 1e-12)
-    rel = points[:, None, :] - a[None, :, :]
-    t = np.clip((rel * ab[None]).sum(axis=2) / length2, 0.0, 1.0)
-    foot = a[None] + t[..., None] * ab[None]
-    gap = np.hypot(*(points[:, None, :] - foot).transpose(2, 0, 1))
-    if not len(road.edges):
-        gap = distance_matrix(points, road.nodes)
-    return gap.min(axis=1)
+    return distance_to_segments(points, a, b)
 
 
 def off_road_flight(scenario: Scenario, beyond: float = 0.0) -> float:
@@ -201,7 +195,8 @@ def fleet_lower_bound(
     length = held_karp_bound(xy, iterations=ascent_steps(len(xy)))
     tour = _least_covering_time(length, uavs, ugvs)
     k = len(uavs)
-    flight = off_road_flight(scenario) / k / v_air
+    off_road = off_road_flight(scenario)
+    flight = off_road / k / v_air
     per_metre = min(u.power / u.speed for u in uavs)
     most = max(u.usable_energy for u in uavs)
     rho = max(_rate(u) for u in uavs)
@@ -227,9 +222,7 @@ def fleet_lower_bound(
     drive = walk_time(walks, ugvs)
     arms = 0.0
     if reach and k == 1 and len(ugvs) == 1:
-        arms = arm_bound(
-            scenario, uavs[0], ugvs[0], rho, off_road_flight(scenario)
-        )
+        arms = arm_bound(scenario, uavs[0], ugvs[0], rho, off_road)
     return LowerBound(
         farthest,
         work,
