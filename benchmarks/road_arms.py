@@ -108,11 +108,11 @@ def main() -> None:
         for r in road
         if r["method"] == "best"
     }
+    scenarios = {
+        key: load(ROOT / f"data/scenarios/road/{key[1]}.json") for key in then
+    }
     now = {
-        key: mission_lower_bound(
-            load(ROOT / f"data/scenarios/road/{key[1]}.json"), uav, ugv
-        )
-        for key in then
+        key: mission_lower_bound(s, uav, ugv) for key, s in scenarios.items()
     }
     lines = [
         "# Type A roads: `best` against one flight to each arm's tip",
@@ -130,7 +130,7 @@ def main() -> None:
     for scale in ("small", "medium", "large"):
         for k in (1, 3, 5, 7, 9):
             name = f"{scale}-{k:02d}"
-            s = load(ROOT / f"data/scenarios/road/{name}.json")
+            s = scenarios[(scale, name)]
             alone = mission[(scale, name, "ugv-only")]
             best = mission[(scale, name, "best")]
             guess = one_flight_an_arm(alone, uav, ugv)
