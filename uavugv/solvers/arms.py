@@ -209,8 +209,8 @@ def _far(nodes, edges, used, leaf: int, apart: float) -> bool:
 
 def _subtree(lengths, parent, up, depot: int, ends) -> float:
     """The length of the least subtree of the tree holding the depot and
-    every node of ``ends`` (``parent`` and ``up`` as for
-    :func:`_good_arms`), m."""
+    every node of ``ends`` (``parent`` and ``up``: each node's parent
+    towards the depot and the edge to it), m."""
     kept: set[int] = set()
     for end in ends:
         while end != depot and up[end] not in kept:
