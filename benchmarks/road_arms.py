@@ -35,14 +35,17 @@ far for a recharge there mid-mission: true of the large scenarios (arms
 13-25 km, trunk 5-19 km), not of every smaller one, where ``best`` beats
 the estimate by flying from one arm to the other.
 
-The arm bound turns this into a proof, for any plan, wherever each arm is
-longer than ``R (1 + v_g / v_a) / 2`` (10.6 km), the rest of the road
-lies that far from its tip and the tips lie farther apart than ``R``
-(the UGV can then neither leave the arm during the tip's flight nor
-reach the tip more cheaply from elsewhere); it is 0 where no arm
-qualifies. The last table weighs every road plan of the committed
-benchmark against its bound then (``lower_bound_min``) and against the
-bound of today's code, the arm bound included.
+The arm bound (:mod:`uavugv.solvers.arms`) proves the drive part of this
+for any plan: wherever an arm is longer than ``R (1 + v_g / v_a) / 2``
+(10.6 km) and the rest of the road, the depot with it, lies that far from
+its tip, the UGV drives the whole road twice but for ``c R = 2 D* /
+v_g`` at most on each such arm (it is 0 where no arm qualifies). It
+does not charge the UGV for the second flight's recharge, which a plan
+may take at the depot while the UGV drives elsewhere, so where both arms
+qualify it lies ``F / rho`` below the estimate. The last table weighs
+every road plan of the committed benchmark against its bound then
+(``lower_bound_min``) and against the bound of today's code, the arm
+bound included.
 """
 
 from __future__ import annotations

@@ -1,6 +1,7 @@
-"""The arm bound: exact on a straight road and a fork (plans reach it),
-arms that are bent, short or close to other road left out, nothing on a
-ring, and below exhaustive optima and ``best``'s plans."""
+"""The arm bound: exact on a straight road (plans reach it) and a fork,
+below a hand-made plan that recharges at the depot, arms that are bent,
+short or close to other road left out, nothing on a ring, and below
+exhaustive optima and ``best``'s plans."""
 
 import numpy as np
 import pytest
@@ -8,11 +9,14 @@ from helpers import assert_valid, line_road
 
 from uavugv import UAV, UGV, RoadNetwork, Scenario, plan
 from uavugv.experiments.suites import make_scenario
+from uavugv.model.geometry import polyline_length
 from uavugv.model.ground import Ground
+from uavugv.model.legs import Leg, Mode
+from uavugv.model.mission import Plan
 from uavugv.planners.exhaustive import exhaustive
 from uavugv.planners.options import RendezvousOptions
 from uavugv.solvers.arms import arm_bound
-from uavugv.solvers.bounds import mission_lower_bound, off_road_flight
+from uavugv.solvers.bounds import mission_lower_bound
 
 UAV_, UGV_ = UAV(), UGV()
 C = 1 / UGV_.speed - 1 / UAV_.speed
@@ -20,7 +24,7 @@ RHO = UAV_.recharge.power
 
 
 def _bound(s: Scenario) -> float:
-    return arm_bound(s, UAV_, UGV_, RHO, off_road_flight(s))
+    return arm_bound(s, UAV_, UGV_)
 
 
 def _arms(stem, arms, spacing=1000.0):
@@ -63,16 +67,117 @@ def test_a_straight_road_saves_one_flight_of_the_first_charge():
     assert _bound(s) <= best.mission_time <= _bound(s) + turn
 
 
-def test_a_fork_pays_the_second_arms_charge():
-    """A 4 km stem and two 13 km arms: ``c R`` saved on each, less the
-    recharge of the second flight (``F / rho``, the first charge spent)."""
+def test_a_fork_saves_c_r_on_each_arm():
+    """A 4 km stem and two 13 km arms: ``c R`` saved on each, the second
+    flight's recharge not counted (it may be taken at the depot)."""
     s, length = _arms(4000.0, [(13_000.0, 60.0), (13_000.0, -60.0)])
-    saved = 2 * C * UAV_.range - UAV_.usable_energy / RHO
-    assert _bound(s) == pytest.approx(2 * length / UGV_.speed - saved, abs=5)
+    expected = 2 * length / UGV_.speed - 2 * C * UAV_.range
+    assert _bound(s) == pytest.approx(expected, abs=5)
     best = plan(s, "best", time_limit=20)
     assert_valid(best)
     assert _bound(s) <= best.mission_time
     assert mission_lower_bound(s, UAV_, UGV_).bound == _bound(s)
+
+
+def test_leaves_within_range_of_each_other_both_count():
+    """Two 13 km arms 60 degrees apart: the leaves lie 13 km apart, within
+    the range, but each farther than 10.6 km from the other arm, so no
+    trip serves both cheaply: both arms count, and ``best`` stays above."""
+    s, length = _arms(4000.0, [(13_000.0, 30.0), (13_000.0, -30.0)])
+    leaves = s.road.nodes[np.bincount(s.road.edges.ravel()) == 1][1:]
+    assert np.hypot(*(leaves[0] - leaves[1])) < UAV_.range
+    expected = 2 * length / UGV_.speed - 2 * C * UAV_.range
+    assert _bound(s) == pytest.approx(expected, abs=5)
+    best = plan(s, "best", time_limit=20)
+    assert_valid(best)
+    assert _bound(s) <= best.mission_time
+
+
+def _three_arms_and_a_depot_charge(length):
+    """Three arms of ``length`` m from the depot, 120 degrees apart, with
+    nodes where the UGV turns and where the UAV lands (their leaves the
+    points), and a plan that charges the UAV at the depot while the UGV
+    drives the second arm alone: on the first and the third the UAV
+    flies its whole range from the turning place to the leaf and back,
+    landing on the UGV that drives home meanwhile."""
+    k = UGV_.speed / UAV_.speed
+    flown = 0.999 * UAV_.range
+    turn = length - flown * (1 - k) / 2
+    land = length - flown * (1 + k) / 2
+    nodes, edges = [np.zeros(2)], []
+    for angle in np.radians([0.0, 120.0, 240.0]):
+        way = np.array([np.cos(angle), np.sin(angle)])
+        first = len(nodes)
+        nodes += [land * way, turn * way, length * way]
+        edges += [(0, first), (first, first + 1), (first + 1, first + 2)]
+    nodes = np.array(nodes)
+    s = Scenario(
+        (0.0, 0.0),
+        nodes[[3, 6, 9]].copy(),
+        RoadNetwork(nodes, np.array(edges)),
+    )
+    at = [tuple(map(float, xy)) for xy in nodes]
+    uav, ugv, clock, fuel = [], [], [0.0], [UAV_.capacity]
+
+    def drive(*nodes_, visits=()):
+        path = tuple(at[i] for i in nodes_)
+        end = clock[0] + polyline_length(path) / UGV_.speed
+        ugv.append(Leg(Mode.DRIVE, clock[0], end, path, visits))
+        clock[0] = end
+        return ugv[-1]
+
+    def ride(leg):
+        uav.append(Leg(Mode.RIDE, leg.t0, leg.t1, leg.path, (), *fuel * 2))
+
+    def flown_arm(arm):
+        first = 1 + 3 * arm
+        ride(drive(0, first, first + 1))
+        path = (at[first + 1], at[first + 2], at[first])
+        end = clock[0] + polyline_length(path) / UAV_.speed
+        left = fuel[0] - UAV_.power * (end - clock[0])
+        uav.append(Leg(Mode.FLY, clock[0], end, path, (arm,), fuel[0], left))
+        fuel[0] = left
+        drive(first + 1, first)  # meets the UAV as it lands
+        ride(drive(first, 0))
+
+    flown_arm(0)
+    charged = clock[0] + (UAV_.capacity - fuel[0]) / RHO
+    uav.append(
+        Leg(
+            Mode.RECHARGE,
+            clock[0],
+            charged,
+            (at[0],),
+            (),
+            fuel[0],
+            UAV_.capacity,
+        )
+    )
+    fuel[0] = UAV_.capacity
+    drive(0, 4, 5, 6, visits=(1,))
+    drive(6, 5, 4, 0)
+    uav.append(Leg(Mode.WAIT, charged, clock[0], (at[0],), (), *fuel * 2))
+    flown_arm(2)
+    return s, Plan(s, UAV_, UGV_, tuple(uav), tuple(ugv), "hand")
+
+
+def test_a_recharge_at_the_depot_costs_the_ugv_nothing():
+    """Three 12 km arms from the depot: a verified plan flies the first and
+    the third arm's ends on two full charges, the second taken at the
+    depot while the UGV drives the second arm alone. It saves ``c R``
+    twice and stands for no recharge, below what charging the UGV for
+    the recharge would claim; the bound stays below it."""
+    s, hand = _three_arms_and_a_depot_charge(12_000.0)
+    assert_valid(hand)
+    whole = 2 * 36_000.0 / UGV_.speed
+    # c R saved twice (flights of 0.999 R): nothing paid for the charge.
+    assert hand.mission_time == pytest.approx(
+        whole - 2 * C * UAV_.range, abs=5
+    )
+    charged = whole - 3 * C * UAV_.range + 2 * UAV_.usable_energy / RHO
+    assert hand.mission_time < charged
+    assert _bound(s) <= hand.mission_time
+    assert _bound(s) == pytest.approx(whole - 3 * C * UAV_.range, abs=10)
 
 
 def test_arms_that_are_bent_short_or_near_other_road_are_left_out():
@@ -102,7 +207,7 @@ def test_arms_that_are_bent_short_or_near_other_road_are_left_out():
     )
     bend = np.max(along - np.hypot(*(arm - arm[0]).T))
     assert 0 < bend < 800
-    saved = 2 * C * UAV_.range - UAV_.usable_energy / RHO
+    saved = 2 * C * UAV_.range
     expected = (2 * length - 2 * bend) / UGV_.speed - saved
     assert _bound(bent) == pytest.approx(expected, abs=5)
 
@@ -116,14 +221,15 @@ def test_no_arm_bound_on_a_ring_or_without_a_road():
     assert _bound(free) == 0.0
 
 
-def test_off_road_points_add_their_charge():
+def test_off_road_points_leave_the_bound_as_it_is():
     """The 12 km line road of the helpers, two of its points off it: the
-    arm bound counts the UAV's off-road flight too, and stays below the
+    arm bound charges no recharge, so the off-road points, whose flights
+    may be powered at the depot, do not change it; it stays below the
     plan."""
     s = line_road()
     on = s.replace(points=s.points[[0, 2, 4]])
     assert _bound(on) > 0
-    assert _bound(s) >= _bound(on)
+    assert _bound(s) == _bound(on)
     best = plan(s, "best", time_limit=10)
     assert_valid(best)
     assert _bound(s) <= best.mission_time
@@ -190,13 +296,14 @@ def _random_fork(seed):
     return s.replace(points=points)
 
 
-@pytest.mark.parametrize("seed", [2, 3, 8])
+@pytest.mark.parametrize("seed", [11, 23, 24])
 def test_arm_bound_below_best_on_random_forks(seed):
-    """Forks where the bound comes within a few minutes of ``best`` (the
-    three seeds of the first thirty where it is tightest, 0.98-0.997 of
-    the plan), points off the road among them: still below the plan."""
+    """Forks where the bound comes nearest ``best`` (the three seeds of the
+    first thirty where it is tightest, 0.89-0.98 of the plan; none of the
+    29 planned above its plan), points off the road among them: still
+    below the plan."""
     s = _random_fork(seed)
     bound = _bound(s)
     best = plan(s, "best", time_limit=8)
     assert_valid(best)
-    assert 0.9 * best.mission_time < bound <= best.mission_time
+    assert 0.85 * best.mission_time < bound <= best.mission_time

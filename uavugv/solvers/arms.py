@@ -2,9 +2,8 @@
 far ends of the road's straight arms, and no more.
 
 Notation: ``v_a``, ``P``, ``F`` the UAV's speed, power and usable energy,
-``e = P / v_a`` its energy per metre, ``R = F / e`` its range, ``rho`` its
-fastest recharge (W; for the constant model capacity / time); ``v_g`` the
-UGV's speed; ``c = 1 / v_g - 1 / v_a``. One UAV and one UGV.
+``R = F v_a / P`` its range; ``v_g`` the UGV's speed; ``c = 1 / v_g - 1 /
+v_a``. One UAV and one UGV.
 
 **Arms.** The road is a tree, the depot on a node. An *arm* is the path
 from a leaf ``e`` (a road node other than the depot's that is one of the
@@ -12,60 +11,72 @@ scenario's points) to the first node ``h`` that branches (three edges or
 more) or is the depot's. Its *bend* ``eps`` is the most by which the road from
 ``e`` to a place of the arm is longer than the straight line (0 on a
 straight arm; at most its value at the nodes). An arm is *good* when it
-is longer than ``D* + eps``, with ``D* = R (1 + v_g / v_a) / 2``, the
-rest of the road lies farther than ``D*`` from ``e``, and no other good
-arm's leaf lies within ``R`` of ``e`` (so no flight visits two of
-them).
+is longer than ``D* + eps``, with ``D* = R (1 + v_g / v_a) / 2``, and the
+rest of the road, the depot's node with it, lies farther than ``D*``
+from ``e``.
 
-**The UGV's walk.** It is closed, on a tree, so it drives every edge it
-uses at least twice. Every flight takes off and lands on the UGV or at the
-depot, both on the road. A flight that visits a good arm's leaf lands
-within ``R`` of it, and a flight cannot have both ends off the arm
-(``2 D* > R``), so the UGV enters every good arm, through its ``h``: it
-drives ``K``, the least subtree holding the depot and every good arm's
-``h``, at least twice. The rest of the road outside the good arms it may
-leave out altogether: at most ``2 |rest| / v_g`` saved there.
+**Trips.** Cut the UAV's timeline at the times it is on the UGV or at the
+depot: a *trip* runs from a take-off (from the UGV, where the UGV then
+is, or from the depot) to the next landing on the UGV (where it then is)
+or at the depot, and may stop on the way, landed at places where the UGV
+stands at some other time. Between them it can neither recharge nor
+ride, so it flies ``l <= R`` in all. Take a trip that visits a good arm's
+leaf ``e``, from ``p`` to ``q``: ``l >= |pe| + |eq|``. Measure places on
+the arm by their road distance from ``h``: the leaf at ``|A|``, the
+farthest place the UGV reaches at ``b = |A| - delta``. The road from a
+place at ``x`` to ``e`` is at most ``eps`` longer than the straight line,
+so a place of the arm at ``x`` lies at least ``|A| - x - eps`` from
+``e``; a place off the arm farther than ``D*``.
 
-**One good arm.** Measure places on the arm by their distance from ``h``:
-the leaf at ``|A|``, the farthest place the UGV reaches at ``b = |A| -
-delta``. Take the flight of length ``l`` that visits the leaf, from ``p``
-to ``q``; write ``l' = l + 2 eps``. If ``p`` (or ``q``) is off the arm,
-``l >= D* + delta - eps``, so the UGV saves at most ``2 delta / v_g <=
-2 (l - D* + eps) / v_g <= c l + 2 eps / v_g`` on the arm (as ``l <=
-R``). Else both lie on it, and the flight, to the leaf and back, is
-``l' >= 2 delta + (b - p) + (b - q)``. While it lasts (``l / v_a``) the
-UGV cannot leave the arm (that takes ``2 |A| - l'`` metres, more than
-``v_g l / v_a``); it drives some ``x`` and stands the rest. Before the
-flight it came from ``h`` to ``p``, after it goes from ``q`` back to
-``h``, so its walk on the arm is at least ``max(2 b, p + q + x) >= 2 b +
-max(0, x - (l' - 2 delta))``. So its time on the arm, driving, and
-standing during that flight, is at least ``2 b / v_g + max(0, x - l' + 2
-delta) / v_g + l / v_a - x / v_g``, least over ``x`` at ``2 |A| / v_g -
-min(2 delta / v_g, c l + 2 eps / v_g)``: the arm saves at most ``s =
-min(2 |A| / v_g, c l + 2 eps / v_g)``, whatever the UGV does meanwhile.
-(A flight of ``R`` from the turning place, the UGV waiting or driving
-home, saves ``c R``, 29 min by default, which plans reach.)
+- Both ends off the arm (the UGV's or the depot's): ``l > 2 D* > R``,
+  impossible. So the UGV enters every good arm, through its ``h`` (an end
+  on the arm is the UGV's, or the depot at ``h``): it drives ``K``, the
+  least subtree holding the depot and every good arm's ``h``, at least
+  twice, its walk being closed on a tree. The rest of the road outside
+  the good arms it may leave out altogether: at most ``2 |rest| / v_g``
+  saved there.
+- One end off the arm: ``l >= D* + delta - eps`` (the other end, at most
+  ``b``, lies ``delta - eps`` from ``e`` at least), so the UGV drives at
+  most ``2 delta <= 2 (l - D* + eps)`` less on the arm, and ``2 (l - D*)
+  / v_g <= c l`` for ``l <= R``: it saves at most ``c l + 2 eps / v_g``.
+- Both ends on the arm, the UGV's (at ``h``, the depot counts as off the
+  arm): ``l' = l + 2 eps >= 2 delta + (b - p) + (b - q)``, so ``p + q >=
+  2 |A| - l'``. If the UGV leaves the arm while the trip lasts, it drives
+  every place of the arm below ``min(p, q)`` four times, its walk on the
+  arm at least ``2 b + 2 min(p, q) >= 4 |A| - 2 l'``: it saves at most
+  ``2 (l' - |A|) / v_g``, less than ``c l + 2 eps / v_g`` as above. If it
+  stays, the trip lasts at least ``l / v_a``, the UGV on the arm,
+  driving ``x`` and standing the rest; before the trip it came from
+  ``h`` to ``p``, after it goes from ``q`` back to ``h``, so its walk on
+  the arm is at least ``max(2 b, p + q + x) >= 2 b + max(0, x - (l' - 2
+  delta))``, and its time on the arm, driving and standing during the
+  trip, at least ``2 b / v_g + max(0, x - l' + 2 delta) / v_g + l / v_a -
+  x / v_g``: least over ``x`` at ``2 |A| / v_g - min(2 delta / v_g, c l +
+  2 eps / v_g)``.
 
-**The mission.** Flights to different good leaves are different flights,
-at different times, so the UGV's stands during them add up, and add to
-its stands while the UAV recharges on it, at least ``(e L_f - F) / rho``
-for a flight of ``L_f`` in all (the UAV starts full). The UAV flies at
-least the lengths ``l_A`` of those flights and at least the off-road
-flight ``D_off`` (:func:`~uavugv.solvers.bounds.off_road_flight`). So::
+So on each good arm the UGV's time (its drive there, and where a trip
+has both ends on the arm, its stands during that trip) is at least ``2
+|A| / v_g - s`` with ``s = c R + 2 eps / v_g``. A trip with both ends on
+one good arm has an end off every other one, so it visits no other good
+leaf (``l > 2 D*`` if it did); one UAV's trips do not overlap in time,
+and the UGV is on one arm at a time: these times add up, and::
 
     T >= (2 L - 2 |rest|) / v_g - sum_A s_A
-         + max(0, (e max(sum_A l_A, D_off) - F) / rho)
 
-for some ``l_A`` in ``[0, R]``: the bound is its least value over them,
-a concave piecewise-linear function of ``sum_A l_A`` checked at its
-corners, less ``2 eps / v_g`` for each arm. Places and visits count
-within a metre, so each arm's saving is taken a few metres long too
-(:data:`SLACK`).
+with ``L`` the road's length (a few metres of each saving taken long:
+places and visits count within a metre, :data:`SLACK`). A flight of
+``R`` from the turning place, the UGV waiting or driving home, saves ``c
+R``, 29 min by default, which plans reach. Where no arm is good, the
+bound is 0.
 
-On the generated road scenarios whose points are the road's nodes (type
-A), the two far arms are good at the large scale, and the bound is ``2 L
-/ v_g - 42.5 min``: ``c R`` for one arm flown on the first charge, and
-``c R - R e / rho`` for the other, whose charge the UGV stands for.
+**Not counted: the recharges.** A second arm's flight needs a recharge,
+but the UAV may take it at the depot while the UGV drives elsewhere (a
+third arm, say), so the UGV need not stand for it; the bound charges the
+UGV nothing for it. On the generated road scenarios whose points are the
+road nodes (type A), the two far arms are good at the large scale, and
+the bound is ``2 L / v_g - 2 c R`` (58.0 min less), where ``best``
+(which recharges on the standing UGV) reaches ``2 L / v_g - 2 c R + F /
+rho``.
 """
 
 from __future__ import annotations
@@ -82,20 +93,15 @@ from .reach import _bridges
 SLACK = 4 * SAME_PLACE + 1e-3
 
 
-def arm_bound(
-    scenario: Scenario, uav: UAV, ugv: UGV, rho: float, off_road: float
-) -> float:
+def arm_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> float:
     """The arm bound on the mission time, s (module docstring); 0 where the
-    road is not a tree, the depot is not on a node, or there is no road.
+    road is not a tree, the depot is not on a node, there is no road or no
+    good arm.
 
     Parameters
     ----------
     scenario, uav, ugv
         The scenario and its one UAV and one UGV.
-    rho
-        The UAV's fastest recharge, W.
-    off_road
-        A lower bound on the UAV's flown distance, m.
     """
     road = scenario.road
     if road is None or scenario.n_points == 0:
@@ -119,31 +125,20 @@ def arm_bound(
     total = float(lengths.sum())
     v_a, v_g = uav.speed, ugv.speed
     c = 1.0 / v_g - 1.0 / v_a
-    reach = uav.range
-    apart = reach * (1.0 + v_g / v_a) / 2.0
-    arms = _good_arms(scenario, lengths, parent, up, reach, apart)
+    apart = uav.range * (1.0 + v_g / v_a) / 2.0
+    arms = _good_arms(scenario, lengths, parent, up, apart)
     if not arms:
         return 0.0
     kept = _subtree(lengths, parent, up, depot, [arm[0] for arm in arms])
-    arm_length = sum(arm[1] for arm in arms)
-    rest = total - kept - arm_length
-    # Each arm's flight: at most R, and no longer than its saving can use.
-    caps = [min(reach, 2.0 * arm[1] / (v_g * c)) for arm in arms]
-    per_metre = uav.power / v_a
-    usable = uav.usable_energy
-
-    def saved(flown: float) -> float:
-        charge = max(0.0, (per_metre * max(flown, off_road) - usable) / rho)
-        return c * flown - charge
-
-    top = sum(caps)
-    corners = {0.0, top, min(top, usable / per_metre), min(top, off_road)}
-    best = max(saved(x) for x in corners)
-    slack = sum(SLACK * (2.0 / v_g + c) + 2.0 * arm[3] / v_g for arm in arms)
-    return max(0.0, (2.0 * (total - rest)) / v_g - best - slack)
+    rest = total - kept - sum(arm[1] for arm in arms)
+    saved = sum(
+        c * uav.range + SLACK * (2.0 / v_g + c) + 2.0 * arm[3] / v_g
+        for arm in arms
+    )
+    return max(0.0, 2.0 * (total - rest) / v_g - saved)
 
 
-def _good_arms(scenario: Scenario, lengths, parent, up, reach, apart):
+def _good_arms(scenario: Scenario, lengths, parent, up, apart):
     """The good arms (module docstring) as (h, length, leaf, bend): the
     node it hangs from, its length, its leaf and its bend, m; ``parent``
     and ``up`` give each node's parent towards the depot and the edge to
@@ -174,15 +169,7 @@ def _good_arms(scenario: Scenario, lengths, parent, up, reach, apart):
             nodes, edges, used, leaf, apart
         ):
             arms.append((here, length, leaf, bend))
-    good = []
-    for arm in arms:
-        leaf = arm[2]
-        if all(
-            np.hypot(*(nodes[leaf] - nodes[other[2]])) > reach + 2 * SAME_PLACE
-            for other in good
-        ):
-            good.append(arm)
-    return good
+    return arms
 
 
 def _bend(xy: np.ndarray) -> float:

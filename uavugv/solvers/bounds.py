@@ -222,7 +222,7 @@ def fleet_lower_bound(
     drive = walk_time(walks, ugvs)
     arms = 0.0
     if reach and k == 1 and len(ugvs) == 1:
-        arms = arm_bound(scenario, uavs[0], ugvs[0], rho, off_road)
+        arms = arm_bound(scenario, uavs[0], ugvs[0])
     return LowerBound(
         farthest,
         work,
