@@ -161,15 +161,17 @@ def _three_arms_and_a_depot_charge(length):
     return s, Plan(s, UAV_, UGV_, tuple(uav), tuple(ugv), "hand")
 
 
-def test_a_recharge_at_the_depot_costs_the_ugv_nothing():
-    """Three 12 km arms from the depot: a verified plan flies the first and
-    the third arm's ends on two full charges, the second taken at the
-    depot while the UGV drives the second arm alone. It saves ``c R``
-    twice and stands for no recharge, below what charging the UGV for
-    the recharge would claim; the bound stays below it."""
-    s, hand = _three_arms_and_a_depot_charge(12_000.0)
+@pytest.mark.parametrize("length", [11_000.0, 12_000.0, 14_000.0])
+def test_a_recharge_at_the_depot_costs_the_ugv_nothing(length):
+    """Three arms from the depot: a verified plan flies the first and the
+    third arm's ends on two full charges, the second taken at the depot
+    while the UGV drives the second arm alone. It saves ``c R`` twice and
+    stands for no recharge, below what charging the UGV for the second
+    and third flights' recharges would claim (the first draft of the
+    bound); the bound stays below it."""
+    s, hand = _three_arms_and_a_depot_charge(length)
     assert_valid(hand)
-    whole = 2 * 36_000.0 / UGV_.speed
+    whole = 2 * 3 * length / UGV_.speed
     # c R saved twice (flights of 0.999 R): nothing paid for the charge.
     assert hand.mission_time == pytest.approx(
         whole - 2 * C * UAV_.range, abs=5
