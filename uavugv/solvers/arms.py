@@ -57,9 +57,11 @@ so a place of the arm at ``x`` lies at least ``|A| - x - eps`` from
 So on each good arm the UGV's time (its drive there, and where a trip
 has both ends on the arm, its stands during that trip) is at least ``2
 |A| / v_g - s`` with ``s = c R + 2 eps / v_g``. A trip with both ends on
-one good arm has an end off every other one, so it visits no other good
-leaf (``l > 2 D*`` if it did); one UAV's trips do not overlap in time,
-and the UGV is on one arm at a time: these times add up, and::
+one good arm has both ends farther than ``D*`` from every other good
+leaf (they lie off that leaf's arm, or at an ``h`` the two arms share),
+so it visits no other good leaf (``l > 2 D*`` if it did); one UAV's
+trips do not overlap in time, and the UGV is on one arm at a time: these
+times add up, and::
 
     T >= (2 L - 2 |rest|) / v_g - sum_A s_A
 
