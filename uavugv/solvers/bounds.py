@@ -195,8 +195,7 @@ def fleet_lower_bound(
     length = held_karp_bound(xy, iterations=ascent_steps(len(xy)))
     tour = _least_covering_time(length, uavs, ugvs)
     k = len(uavs)
-    off_road = off_road_flight(scenario)
-    flight = off_road / k / v_air
+    flight = off_road_flight(scenario) / k / v_air
     per_metre = min(u.power / u.speed for u in uavs)
     most = max(u.usable_energy for u in uavs)
     rho = max(_rate(u) for u in uavs)
