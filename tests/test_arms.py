@@ -127,7 +127,9 @@ def _three_arms_and_a_depot_charge(length):
         return ugv[-1]
 
     def ride(leg):
-        uav.append(Leg(Mode.RIDE, leg.t0, leg.t1, leg.path, (), *fuel * 2))
+        uav.append(
+            Leg(Mode.RIDE, leg.t0, leg.t1, leg.path, (), fuel[0], fuel[0])
+        )
 
     def flown_arm(arm):
         first = 1 + 3 * arm
@@ -156,7 +158,9 @@ def _three_arms_and_a_depot_charge(length):
     fuel[0] = UAV_.capacity
     drive(0, 4, 5, 6, visits=(1,))
     drive(6, 5, 4, 0)
-    uav.append(Leg(Mode.WAIT, charged, clock[0], (at[0],), (), *fuel * 2))
+    uav.append(
+        Leg(Mode.WAIT, charged, clock[0], (at[0],), (), fuel[0], fuel[0])
+    )
     flown_arm(2)
     return s, Plan(s, UAV_, UGV_, tuple(uav), tuple(ugv), "hand")
 
