@@ -88,7 +88,7 @@ import numpy as np
 from ..model.geometry import SAME_PLACE, distance_to_segments
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
-from .reach import _bridges
+from .reach import tree_parents
 
 #: Metres each arm's saving is taken long: visits and places count within
 #: SAME_PLACE, and a millimetre for rounding.
@@ -108,21 +108,12 @@ def arm_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> float:
     road = scenario.road
     if road is None or scenario.n_points == 0:
         return 0.0
-    nodes, edges = road.nodes, road.edges
-    n = len(nodes)
-    depot = scenario.depot_node
-    first, _, bridges = _bridges(n, edges, depot)
-    if (
-        len(edges) != n - 1
-        or (first < 0).any()  # with n - 1 edges, connected: a tree
-        or np.hypot(*(nodes[depot] - scenario.depot)) > SAME_PLACE
-    ):
+    tree = tree_parents(scenario)
+    if tree is None:
         return 0.0
-    # Every edge of a tree is a bridge: (edge, near node, far node), the
-    # near node the far one's parent towards the depot.
-    parent, up = np.full(n, -1), np.full(n, -1)
-    for k, near, far in bridges:
-        parent[far], up[far] = near, k
+    parent, up = tree
+    nodes, edges = road.nodes, road.edges
+    depot = scenario.depot_node
     lengths = np.hypot(*(nodes[edges[:, 0]] - nodes[edges[:, 1]]).T)
     total = float(lengths.sum())
     v_a, v_g = uav.speed, ugv.speed

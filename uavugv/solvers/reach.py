@@ -112,7 +112,7 @@ def bridge_walk_bound(scenario: Scenario, radius: float) -> float:
         return 0.0
     nodes, edges = road.nodes, road.edges
     hit, s1, s2, length = _intervals(scenario.points, nodes, edges, radius)
-    first, last, bridges = _bridges(len(nodes), edges, scenario.depot_node)
+    first, last, bridges = road_bridges(len(nodes), edges, scenario.depot_node)
     # An edge lies beyond a bridge (near, far) iff its endpoint nearer the
     # depot in the search tree is in the far node's subtree: the numbers
     # first[far] .. last[far]. Edges the search never reached count as
@@ -134,11 +134,27 @@ def bridge_walk_bound(scenario: Scenario, radius: float) -> float:
     return 2 * total
 
 
-def _bridges(n_nodes: int, edges: np.ndarray, root: int):
-    """Tarjan's bridges of the road from ``root``: each node's number in a
-    depth-first search (``first``, -1 if unreached) and the last number
-    in its subtree (``last``), and the bridges as (edge, near node, far
-    node), the far node the one whose subtree the bridge leads into."""
+def road_bridges(n_nodes: int, edges: np.ndarray, root: int):
+    """Tarjan's bridges of a road, from ``root``.
+
+    Parameters
+    ----------
+    n_nodes
+        The road's number of nodes.
+    edges
+        (m, 2) node pairs.
+    root
+        The node the depth-first search starts from (the depot).
+
+    Returns
+    -------
+    (first, last, bridges)
+        Each node's number in the depth-first search (``first``, -1 if
+        unreached) and the last number in its subtree (``last``), so that
+        node ``b`` lies in ``a``'s subtree exactly when ``first[a] <=
+        first[b] <= last[a]``; the bridges as (edge, near node, far node),
+        the far node the one whose subtree the bridge leads into.
+    """
     adjacent: list[list[tuple[int, int]]] = [[] for _ in range(n_nodes)]
     for k, (a, b) in enumerate(edges.tolist()):
         if a != b:
@@ -174,6 +190,38 @@ def _bridges(n_nodes: int, edges: np.ndarray, root: int):
                 if low[node] > first[parent]:
                     bridges.append((entered_by, parent, node))
     return first, last, bridges
+
+
+def tree_parents(scenario: Scenario):
+    """The scenario's road as a tree hanging from the depot.
+
+    Returns
+    -------
+    (parent, up) or None
+        Each road node's neighbour towards the depot (``parent``, -1 at the
+        depot) and the edge to it (``up``, -1 at the depot), as arrays;
+        ``None`` in free terrain and where the road is not a tree (``n``
+        nodes, ``n - 1`` edges, every node reached from the depot).
+    """
+    road = scenario.road
+    if road is None:
+        return None
+    nodes, edges = road.nodes, road.edges
+    n = len(nodes)
+    depot = scenario.depot_node
+    first, _, bridges = road_bridges(n, edges, depot)
+    if (
+        len(edges) != n - 1
+        or (first < 0).any()  # with n - 1 edges, connected: a tree
+        or np.hypot(*(nodes[depot] - scenario.depot)) > SAME_PLACE
+    ):
+        return None
+    # Every edge of a tree is a bridge: (edge, near node, far node), the
+    # near node the far one's parent towards the depot.
+    parent, up = np.full(n, -1), np.full(n, -1)
+    for k, near, far in bridges:
+        parent[far], up[far] = near, k
+    return parent, up
 
 
 def set_distances(scenario: Scenario, radius: float) -> np.ndarray:
