@@ -78,3 +78,18 @@ def held_karp_ascent(d: np.ndarray, iterations: int) -> float:
             break
         pi += scale * max(upper - bound, 1e-9) / norm * g
     return best
+
+
+def contracted_ascent(between: np.ndarray, gap: np.ndarray) -> float:
+    """Held and Karp's bound on the shortest closed tour through one node
+    ``o`` (a region contracted to a point) and points ``1..k``, each point
+    ``gap`` from ``o`` and the points ``between`` apart (``(k, k)``): a
+    path between two points may run through the region, so their distance
+    is ``min(between, gap_p + gap_q)``. With at most one point, the tour
+    is the round trip to it."""
+    if len(gap) <= 1:
+        return 2 * float(gap.sum())
+    d = np.zeros((len(gap) + 1, len(gap) + 1))
+    d[1:, 1:] = np.minimum(between, gap[:, None] + gap[None, :])
+    d[0, 1:] = d[1:, 0] = gap
+    return held_karp_ascent(d, ascent_steps(len(d)))

@@ -117,7 +117,7 @@ from ortools.linear_solver import pywraplp
 from ..model.geometry import SAME_PLACE, distance_matrix
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
-from .held_karp import ascent_steps, held_karp_ascent
+from .held_karp import contracted_ascent
 
 #: The disk radii tried, as fractions of the UAV's coverage radius (half
 #: its range). Around a quarter, a depot-powered excursion loses as much to
@@ -137,12 +137,7 @@ def contracted_tour_bound(scenario: Scenario, radius: float) -> float:
     reach = np.hypot(rel[:, 0], rel[:, 1])
     outside = reach > radius
     far, gap = scenario.points[outside], reach[outside] - radius
-    if len(far) <= 1:
-        return 2 * float(gap.sum())
-    d = np.zeros((len(far) + 1, len(far) + 1))
-    d[1:, 1:] = np.minimum(distance_matrix(far), gap[:, None] + gap[None, :])
-    d[0, 1:] = d[1:, 0] = gap
-    return held_karp_ascent(d, ascent_steps(len(d)))
+    return contracted_ascent(distance_matrix(far), gap)
 
 
 def standing_time(
