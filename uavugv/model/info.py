@@ -54,8 +54,9 @@ class LowerBound:
     (:mod:`uavugv.solvers.standing`; 0 for fleets and for plan files
     written before it, which have none) and the reach bound
     (:mod:`uavugv.solvers.reach`; 0 in plan files written before it) and
-    the arm bound (:mod:`uavugv.solvers.arms`; 0 where it does not apply
-    and in plan files written before it)."""
+    the arm bound (:mod:`uavugv.solvers.arms`) and the subtree bound
+    (:mod:`uavugv.solvers.subtree`; each 0 where it does not apply and in
+    plan files written before it)."""
 
     farthest: float
     work: float
@@ -64,6 +65,7 @@ class LowerBound:
     standing: float = 0.0
     reach: float = 0.0
     arms: float = 0.0
+    subtree: float = 0.0
 
     def to_dict(self) -> dict:
         return {
@@ -73,6 +75,7 @@ class LowerBound:
             "standing": self.standing,
             "reach": self.reach,
             "arms": self.arms,
+            "subtree": self.subtree,
             "bound": self.bound,
         }
 
@@ -173,6 +176,7 @@ class PlanInfo:
                     float(bound.get("standing", 0.0)),
                     float(bound.get("reach", 0.0)),
                     float(bound.get("arms", 0.0)),
+                    float(bound.get("subtree", 0.0)),
                 )
             )
             gap = work.pop("gap", None)

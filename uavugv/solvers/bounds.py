@@ -68,6 +68,12 @@ with far-flung points makes the UGVs drive far.
 bound (:mod:`uavugv.solvers.arms`): the UGV drives the tree twice but for
 the far ends of its straight arms, and a flight of ``l`` saves it at most
 ``l (1 / v_g - 1 / v_a)`` there.
+
+**Subtree.** For one UAV and one UGV on a tree-shaped road, also the
+subtree bound (:mod:`uavugv.solvers.subtree`): the UGV drives the part of
+the road it uses at least twice, and the UAV flies, with its recharges,
+at least a tour through every point off that part, the part contracted
+to one node; the least over every part the UGV could use.
 """
 
 from __future__ import annotations
@@ -83,6 +89,7 @@ from .arms import arm_bound
 from .held_karp import ascent_steps, held_karp_ascent
 from .reach import reach_walk, walk_time
 from .standing import Crew, standing_bound
+from .subtree import subtree_bound
 
 
 def held_karp_bound(xy: np.ndarray, iterations: int = 150) -> float:
@@ -133,8 +140,8 @@ def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
     Returns
     -------
     LowerBound
-        ``farthest``, ``work``, ``tour``, ``standing``, ``reach``, ``arms``
-        and ``bound`` (their maximum).
+        ``farthest``, ``work``, ``tour``, ``standing``, ``reach``, ``arms``,
+        ``subtree`` and ``bound`` (their maximum).
     """
     return fleet_lower_bound(scenario, (uav,), (ugv,))
 
@@ -219,17 +226,19 @@ def fleet_lower_bound(
             ),
         )
     drive = walk_time(walks, ugvs)
-    arms = 0.0
+    arms = subtree = 0.0
     if reach and k == 1 and len(ugvs) == 1:
         arms = arm_bound(scenario, uavs[0], ugvs[0])
+        subtree = subtree_bound(scenario, uavs[0], ugvs[0], rho)
     return LowerBound(
         farthest,
         work,
         tour,
-        max(farthest, work, tour, stand, drive, arms),
+        max(farthest, work, tour, stand, drive, arms, subtree),
         stand,
         drive,
         arms,
+        subtree,
     )
 
 
