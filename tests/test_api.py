@@ -4,7 +4,7 @@ handled."""
 
 import numpy as np
 import pytest
-from helpers import SHORT_SEARCH, assert_valid, record_time_limits
+from helpers import assert_valid, record_time_limits
 
 from uavugv import (
     METHODS,
@@ -127,9 +127,12 @@ def test_unknown_method_and_option():
     ],
 )
 def test_best_is_never_worse(suite, scale, index):
-    """best <= ugv-only (where feasible) and <= paper-cp; plans verify."""
+    """best <= ugv-only (where feasible) and <= paper-cp; plans verify.
+    best weighs both (and its own searches' plans) before it chooses, so
+    this holds for any budget: a twentieth of the meet-anywhere search's
+    default evaluations."""
     s = make_scenario(suite, scale, index)
-    best = plan(s, "best", **SHORT_SEARCH)
+    best = plan(s, "best", rendezvous_max_evals=1500)
     assert_valid(best)
     cp = plan(s, "paper-cp")
     assert best.mission_time <= cp.mission_time + 1e-6

@@ -124,12 +124,14 @@ def test_meeting_places_are_on_the_road_between_nodes():
 def test_plans_verify_and_beat_leapfrog(suite, scale, index):
     """On road (both types), grid and free terrain the plan verifies, the
     UGV visits only points on its roads, and from leapfrog's tour the
-    search is never worse than leapfrog."""
+    search is never worse than leapfrog (whatever its budget: it starts
+    from that tour; a tenth of the default evaluations here)."""
     s = make_scenario(suite, scale, index)
     uav, ugv = UAV(), UGV()
     frog = leapfrog(Ground.of(s), uav, ugv, time_limit=10)
     warm = () if frog is None else (frog.info.details.order,)
-    p = rendezvous(s, uav, ugv, time_limit=60, warm=warm)
+    opts = RendezvousOptions(max_evals=3000)
+    p = rendezvous(s, uav, ugv, time_limit=60, warm=warm, options=opts)
     assert_valid(p)
     if frog is not None:
         assert p.mission_time <= frog.mission_time + 1e-6

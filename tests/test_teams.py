@@ -111,8 +111,10 @@ def test_fleets_on_a_road_the_search_cut_verify():
     holds the finest network and every team's drives and rides through
     its cut nodes (plans of the fleet benchmark failed here once)."""
     s = road_scenario("small", "B", seed=2)
+    # The road is cut before the search starts: any budget cuts it.
+    brief = {**FAST, "rendezvous_max_evals": 500}
     for k, m in ((2, 1), (2, 2)):
-        p = plan(s, "best", uavs=k, ugvs=m, **FAST)
+        p = plan(s, "best", uavs=k, ugvs=m, **brief)
         assert_valid(p)
         assert len(p.scenario.road.nodes) >= len(s.road.nodes)
 
