@@ -69,6 +69,23 @@ def assert_valid(plan):
     return report
 
 
+def assert_below_optimum_and_best(scenario, bound: float, time_limit):
+    """``bound`` (s) is positive and no more than the exhaustive optimum of
+    ``scenario`` and ``best``'s plan (``time_limit`` s), each verified, for
+    the default vehicles."""
+    from uavugv import UAV, UGV, plan
+    from uavugv.model.ground import Ground
+    from uavugv.planners.exhaustive import exhaustive
+
+    assert bound > 0
+    exact = exhaustive(Ground.of(scenario), UAV(), UGV())
+    assert_valid(exact)
+    assert bound <= exact.mission_time
+    best = plan(scenario, "best", time_limit=time_limit)
+    assert_valid(best)
+    assert bound <= best.mission_time
+
+
 def assert_reuse_costs_as_fresh(split, ctx, e, base) -> None:
     """A ``split`` of entries ``e`` that reuses ``base`` (the base's
     entries and fronts) is infeasible where a fresh split is, and

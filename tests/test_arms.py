@@ -5,15 +5,13 @@ exhaustive optima and ``best``'s plans."""
 
 import numpy as np
 import pytest
-from helpers import assert_valid, line_road
+from helpers import assert_below_optimum_and_best, assert_valid, line_road
 
 from uavugv import UAV, UGV, RoadNetwork, Scenario, plan
 from uavugv.experiments.suites import make_scenario
 from uavugv.model.geometry import polyline_length
-from uavugv.model.ground import Ground
 from uavugv.model.legs import Leg, Mode
 from uavugv.model.mission import Plan
-from uavugv.planners.exhaustive import exhaustive
 from uavugv.planners.options import RendezvousOptions
 from uavugv.solvers.arms import arm_bound
 from uavugv.solvers.bounds import mission_lower_bound
@@ -257,14 +255,7 @@ def test_arm_bound_below_the_exhaustive_optimum(seed):
     others = np.setdiff1d(np.arange(len(s.points)), leaves)
     extra = rng.choice(others, 6 - len(leaves), replace=False)
     s = s.replace(points=s.points[np.sort(np.concatenate([leaves, extra]))])
-    bound = _bound(s)
-    assert bound > 0
-    exact = exhaustive(Ground.of(s), UAV_, UGV_)
-    assert_valid(exact)
-    assert bound <= exact.mission_time
-    best = plan(s, "best", time_limit=10)
-    assert_valid(best)
-    assert bound <= best.mission_time
+    assert_below_optimum_and_best(s, _bound(s), time_limit=10)
 
 
 def test_arm_bound_is_the_bound_on_the_large_road_suite_tree():

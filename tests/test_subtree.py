@@ -6,12 +6,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from helpers import assert_valid
+from helpers import assert_below_optimum_and_best, assert_valid
 
 from uavugv import UAV, UGV, RoadNetwork, Scenario, plan
 from uavugv.experiments.suites import make_scenario
-from uavugv.model.ground import Ground
-from uavugv.planners.exhaustive import exhaustive
 from uavugv.solvers.bounds import mission_lower_bound
 from uavugv.solvers.subtree import subtree_bound
 
@@ -63,14 +61,7 @@ def test_below_the_exhaustive_optimum(seed):
     s = _line(14e3, 3.5e3, [[7e3, 0.0], [14e3, 0.0]])
     off = np.c_[rng.uniform(6e3, 16e3, 3), rng.uniform(1e3, 5e3, 3)]
     s = s.replace(points=np.vstack([s.points, off]))
-    bound = _bound(s)
-    assert bound > 0
-    exact = exhaustive(Ground.of(s), UAV_, UGV_)
-    assert_valid(exact)
-    assert bound <= exact.mission_time
-    best = plan(s, "best", time_limit=8)
-    assert_valid(best)
-    assert bound <= best.mission_time
+    assert_below_optimum_and_best(s, _bound(s), time_limit=8)
 
 
 @pytest.mark.parametrize("seed", range(2))
