@@ -10,7 +10,18 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from uavugv import Fleet, FleetPlan, RoadNetwork, Scenario, verify
+from uavugv import (
+    UAV,
+    UGV,
+    Fleet,
+    FleetPlan,
+    RoadNetwork,
+    Scenario,
+    verify,
+)
+from uavugv import plan as plan_mission
+from uavugv.model.ground import Ground
+from uavugv.planners.exhaustive import exhaustive
 
 #: The paper authors' own scenarios: where UAVUGV_PEER_SCENARIOS points
 #: (.ci/run sets it where they are). Tests that read them skip when it is
@@ -73,15 +84,11 @@ def assert_below_optimum_and_best(scenario, bound: float, time_limit):
     """``bound`` (s) is positive and no more than the exhaustive optimum of
     ``scenario`` and ``best``'s plan (``time_limit`` s), each verified, for
     the default vehicles."""
-    from uavugv import UAV, UGV, plan
-    from uavugv.model.ground import Ground
-    from uavugv.planners.exhaustive import exhaustive
-
     assert bound > 0
     exact = exhaustive(Ground.of(scenario), UAV(), UGV())
     assert_valid(exact)
     assert bound <= exact.mission_time
-    best = plan(scenario, "best", time_limit=time_limit)
+    best = plan_mission(scenario, "best", time_limit=time_limit)
     assert_valid(best)
     assert bound <= best.mission_time
 
