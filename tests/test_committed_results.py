@@ -1,6 +1,8 @@
 """The committed benchmark (data/results/benchmark.csv) states the bound
 this release proves: one bound per scenario and vehicles, the gap it
-gives, and today's bound on a scenario of each generated suite."""
+gives, and today's bound on a scenario of each generated suite. The fleet
+benchmarks (data/results/fleets*.csv) hold the same bound wherever they
+plan one UAV with one UGV, and gaps against it."""
 
 from __future__ import annotations
 
@@ -17,11 +19,17 @@ from uavugv.model.vehicles import RechargeModel
 from uavugv.solvers.bounds import mission_lower_bound
 
 ROOT = Path(__file__).resolve().parent.parent
-ROWS = read_results(ROOT / "data" / "results" / "benchmark.csv")
+RESULTS = ROOT / "data" / "results"
+ROWS = read_results(RESULTS / "benchmark.csv")
+FLEET_FILES = sorted(RESULTS.glob("fleets*.csv"))
 
 
 def _bounded(rows):
     return [r for r in rows if r["lower_bound_min"] != ""]
+
+
+def _key(r):
+    return (r["suite"], r["scenario"], r["recharge"], r["fleet"])
 
 
 def test_every_method_on_a_scenario_holds_one_bound():
@@ -30,15 +38,40 @@ def test_every_method_on_a_scenario_holds_one_bound():
     when the bound changed."""
     bounds = defaultdict(set)
     for r in _bounded(ROWS):
-        key = (r["suite"], r["scenario"], r["recharge"], r["fleet"])
-        bounds[key].add(r["lower_bound_min"])
+        bounds[_key(r)].add(r["lower_bound_min"])
     assert len(bounds) > 90
     mixed = {k: v for k, v in bounds.items() if len(v) > 1}
     assert not mixed
 
 
-def test_every_gap_is_the_bound_against_the_mission():
-    for r in _bounded(ROWS):
+@pytest.mark.parametrize("path", FLEET_FILES, ids=lambda p: p.stem)
+def test_a_fleet_benchmark_holds_the_benchmarks_bound(path):
+    """A fleet benchmark reads its one-UAV plans back from files, each
+    with the bound it was written with; a row whose bound is not the
+    committed benchmark's for that scenario was left behind when the
+    bound changed (and its gap with it)."""
+    ours = {_key(r): r["lower_bound_min"] for r in _bounded(ROWS)}
+    singles = [
+        r for r in _bounded(read_results(path)) if r["fleet"] == "1x1c1"
+    ]
+    assert singles
+    stale = [
+        (r["scenario"], r["method"], r["lower_bound_min"], ours[_key(r)])
+        for r in singles
+        if not math.isclose(
+            float(r["lower_bound_min"]), float(ours[_key(r)]), abs_tol=1e-3
+        )
+    ]
+    assert not stale
+
+
+@pytest.mark.parametrize(
+    "path",
+    [RESULTS / "benchmark.csv", *FLEET_FILES],
+    ids=lambda p: p.stem,
+)
+def test_every_gap_is_the_bound_against_the_mission(path):
+    for r in _bounded(read_results(path)):
         mission, bound = (
             float(r["mission_time_min"]),
             float(r["lower_bound_min"]),
