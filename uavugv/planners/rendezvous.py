@@ -32,7 +32,11 @@ and descend again) keep the shorter mission, for a fixed number of
 evaluations (a count and a seeded random draw, so plans are
 deterministic; the time budget only caps it). It starts from the best of
 leapfrog's tour (when given), the shortest flown tour and, on roads, the
-UGV's road tour with the UAV's points inserted. Last, :func:`polish`
+UGV's road tour with the UAV's points inserted; since where a search ends
+depends more on where it starts than on how short the start is, it runs
+again, on a budget of its own, from the shortest flown tour with each set
+of driven points that is not already its start, and the shortest result
+stands. Last, :func:`polish`
 moves the meeting places the legs use (a pattern search on the split:
 the rule that placed them weighs only the UAV's detour).
 """
@@ -478,22 +482,45 @@ def rendezvous(
     tour = tour or TourOptions()
     options = options or RendezvousOptions()
     ctx = Context(scenario, uav, ugv, options)
-    best = None
+    deadline = start + time_limit
     # Leapfrog's giant tour may repeat a point (a round trip on the road).
-    warm_starts = (Solution(_each_once(o), frozenset()) for o in warm)
+    warm_starts = [Solution(_each_once(o), frozenset()) for o in warm]
     fraction = (leapfrog or LeapfrogOptions()).reach_fraction
-    found_starts = starts(ctx, tour, time_limit, fraction)
+    found_starts = list(starts(ctx, tour, time_limit, fraction))
+    evaluated = {}
     for sol in (*warm_starts, *found_starts):
-        found = evaluate(ctx, sol)
-        if found is not None and (best is None or found[0] < best[1][0]):
-            best = (sol, found)
-    if best is None:
+        if sol not in evaluated:
+            evaluated[sol] = evaluate(ctx, sol)
+    feasible = [(sol, f) for sol, f in evaluated.items() if f is not None]
+    if not feasible:
         return None
-    sol, found = improve(ctx, *best, deadline=start + time_limit)
-    found = polish(
-        ctx,
-        found,
-        max_evals=options.polish_evals,
-        deadline=start + time_limit,
-    )
+    # Where a search ends depends more on where it starts than on how short
+    # the start is: besides the shortest start, the search also runs from
+    # the shortest flown tour with each set of points the UGV drives to
+    # (the UAV flying everything; on a road, the UGV on its own points),
+    # each on the full budget, and the shortest result stands.
+    first = min(feasible, key=_cost)
+    seeds = [first] + [
+        (sol, evaluated[sol])
+        for sol in found_starts
+        if sol.order == found_starts[0].order
+        and sol != first[0]
+        and evaluated[sol] is not None
+    ]
+    best = None
+    for sol, found in seeds:
+        if best is not None and time.perf_counter() > deadline:
+            break
+        sol, found = improve(ctx, sol, found, deadline=deadline)
+        found = polish(
+            ctx, found, max_evals=options.polish_evals, deadline=deadline
+        )
+        if best is None or found[0] < best[1][0] - 1e-6:
+            best = (sol, found)
+    sol, found = best
     return build(ctx, sol, found[1], found[2])
+
+
+def _cost(start) -> float:
+    """The mission time of an evaluated start, s."""
+    return start[1][0]
