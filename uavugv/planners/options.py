@@ -199,11 +199,12 @@ class RendezvousOptions:
     keep_labels
         Non-dominated labels kept per rendezvous. Default 8.
     max_evals
-        Split evaluations the search may spend, local search and ruin and
-        recreate together (a count, so plans are deterministic). Default
-        30 000.
+        Split evaluations one search may spend, local search and ruin and
+        recreate together (a count, so plans are deterministic); the
+        search runs from up to three seeds, each on this budget
+        (:func:`~uavugv.planners.rendezvous.rendezvous`). Default 30 000.
     max_work
-        A cap on the legs the split may weigh over the whole search (each
+        A cap on the legs the split may weigh over one search (each
         evaluation counts the legs it tried, so the cap follows the
         compute, about a microsecond a leg, and stays a count): big
         scenarios get fewer evaluations, so that a plan stays within
