@@ -26,7 +26,7 @@ from uavugv.planners.relay import (
     relay_split,
     warm_from,
 )
-from uavugv.planners.rendezvous import starts
+from uavugv.planners.seeds import starts
 
 SHORT = RendezvousOptions(max_evals=400, polish_evals=100)
 

@@ -8,7 +8,7 @@ import random
 
 import numpy as np
 import pytest
-from helpers import assert_valid, line_road, record_time_limits
+from helpers import assert_valid, line_road
 
 from uavugv import UAV, UGV, RechargeModel, Scenario
 from uavugv.experiments.suites import make_scenario
@@ -32,8 +32,8 @@ from uavugv.planners.rendezvous import (
     improve,
     polish,
     rendezvous,
-    starts,
 )
+from uavugv.planners.seeds import starts
 
 
 def _cost_of(ctx, e, legs):
@@ -321,58 +321,3 @@ def test_the_polish_moves_meetings_where_that_is_shorter():
     assert polish(ctx, found, max_evals=2000, deadline=math.inf)[0] < (
         found[0] - 1.0
     )
-
-
-def test_the_starts_share_their_time_limit(monkeypatch):
-    """The starts' tour calls (a road scenario has three) share one time
-    limit, each given what is left of it, no longer the whole limit each."""
-    limits = record_time_limits(
-        monkeypatch,
-        "solve_tour",
-        "uavugv.planners.rendezvous",
-        "uavugv.planners.leapfrog",
-    )
-    s = make_scenario("road", "small", 2)
-    ctx = Context(s, UAV(), UGV(), RendezvousOptions())
-    found = list(starts(ctx, TourOptions(time_limit=10.0), time_limit=2.0))
-    assert len(found) == 8  # four tours, each both ways
-    assert len(limits) == 3
-    assert all(0 < limit <= 2.0 for limit in limits)
-    assert limits[-1] < limits[0]
-
-
-@pytest.mark.parametrize(
-    ("suite", "index"), [("road", 10), ("free", 1), ("grid", 2)]
-)
-def test_the_search_keeps_the_shortest_of_its_seeds(suite, index):
-    """The search runs from the shortest start and from the shortest flown
-    tour with each set of driven points (the starts with the first one's
-    order), each on a budget of its own, and keeps the shortest: its
-    mission is the least of what each of those seeds gives alone, so never
-    longer than the search from the shortest start alone, and on these
-    three scenarios (small road 10, free 1, grid 2) shorter: there another
-    seed's search ends below the shortest start's."""
-    s = make_scenario(suite, "small", index)
-    opts = RendezvousOptions(max_evals=3000)
-    tour = TourOptions(time_limit=600.0)
-    p = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour, options=opts)
-    assert_valid(p)
-    ctx = Context(s, UAV(), UGV(), opts)
-    found = list(starts(ctx, tour, 600.0))
-    costs = {sol: evaluate(ctx, sol) for sol in found}
-    shortest = min(
-        (sol for sol in found if costs[sol]), key=lambda x: costs[x][0]
-    )
-    seeds = {shortest} | {sol for sol in found if sol.order == found[0].order}
-    ends = {}
-    for sol in seeds:
-        if costs[sol] is None:
-            continue
-        _, done = improve(ctx, sol, costs[sol], deadline=math.inf)
-        done = polish(
-            ctx, done, max_evals=opts.polish_evals, deadline=math.inf
-        )
-        ends[sol] = done[0]
-    assert len(ends) >= 2
-    assert p.mission_time == pytest.approx(min(ends.values()), abs=1e-6)
-    assert p.mission_time < ends[shortest] - 1.0

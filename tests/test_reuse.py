@@ -10,8 +10,8 @@ from uavugv import UAV, UGV
 from uavugv.experiments.suites import make_scenario
 from uavugv.planners.meetings import Context, Solution, split
 from uavugv.planners.options import RendezvousOptions, TourOptions
-from uavugv.planners.rendezvous import starts
 from uavugv.planners.reuse import first_change, reuse, same_tail, shifted
+from uavugv.planners.seeds import starts
 
 
 def _moved(order, rng):

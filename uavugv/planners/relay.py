@@ -340,7 +340,8 @@ def relay_mission(
     search and polish) on the relay split, from ``warm`` solutions too (a
     one-UAV plan's, :func:`warm_from`): (context, entries, legs, mission
     time), or ``None``."""
-    from .rendezvous import improve, polish, starts
+    from .rendezvous import improve, polish
+    from .seeds import starts
 
     if scenario.n_points == 0:
         return None

@@ -30,13 +30,10 @@ rounds of ruin and recreate (remove a few neighbouring points, put each
 back where the split finds it cheapest, on the vehicle it finds cheapest,
 and descend again) keep the shorter mission, for a fixed number of
 evaluations (a count and a seeded random draw, so plans are
-deterministic; the time budget only caps it). It starts from the best of
-leapfrog's tour (when given), the shortest flown tour and, on roads, the
-UGV's road tour with the UAV's points inserted; since where a search ends
-depends more on where it starts than on how short the start is, it runs
-again, on a budget of its own, from the shortest flown tour with each set
-of driven points that is not already its start, and the shortest result
-stands. Last, :func:`polish`
+deterministic; the time budget only caps it). It runs from the seeds of
+:mod:`uavugv.planners.seeds` (the shortest start, and the shortest flown
+tour with each set of driven points), each on a budget of its own, and
+the shortest result stands. Last, :func:`polish`
 moves the meeting places the legs use (a pattern search on the split:
 the rule that placed them weighs only the UAV's detour).
 """
@@ -55,8 +52,6 @@ from ..model.mission import Plan
 from ..model.records import RendezvousDetails
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV, UGV
-from ..solvers.tour import solve_tour
-from .leapfrog import road_first_tour
 from .meetings import (
     MEET,
     UAV_POINT,
@@ -66,7 +61,8 @@ from .meetings import (
     Solution,
     evaluate,
 )
-from .options import Budget, LeapfrogOptions, RendezvousOptions, TourOptions
+from .options import LeapfrogOptions, RendezvousOptions, TourOptions
+from .seeds import seeds
 from .timeline import MissionBuilder
 
 
@@ -416,47 +412,6 @@ def polish(ctx: Context, found, *, max_evals: int, deadline: float):
     return cost, e, legs, fronts
 
 
-def _each_once(order) -> tuple[int, ...]:
-    """``order`` with each point at its first place only: the search's
-    orders hold every point once."""
-    return tuple(dict.fromkeys(order))
-
-
-def starts(
-    ctx: Context,
-    tour: TourOptions,
-    time_limit: float,
-    reach_fraction: float = LeapfrogOptions.reach_fraction,
-):
-    """Initial solutions: the shortest flown tour with the UAV flying
-    everything and with the UGV on its own points, and on a road the UGV's
-    road tour with the UAV's points inserted (as in leapfrog, within
-    ``reach_fraction`` of the UAV's range); each in both directions.
-    ``time_limit`` caps the tour calls together: each gets what is left."""
-    s, g = ctx.scenario, ctx.ground
-    clock = Budget(time_limit)
-    flown = solve_tour(
-        ctx.flown,
-        time_limit=clock.cap(time_limit),
-        solution_limit=tour.solution_limit,
-    )
-    on_road = frozenset(int(p) for p in np.flatnonzero(ctx.can_drive))
-    tours = [([k - 1 for k in flown.order[1:]], frozenset())]
-    if s.road is not None:
-        tours.append((tours[0][0], on_road))
-        reach = reach_fraction * ctx.uav.range
-        for sorties in (False, True):
-            limit = clock.cap(time_limit)
-            order = road_first_tour(
-                g, ctx.flown, limit, tour.solution_limit, reach, sorties
-            )
-            tours.append((order, on_road))
-    for order, driven in tours:
-        for way in (order, order[::-1]):
-            # A point the road-first tour repeats (a round trip) once.
-            yield Solution(_each_once(way), driven)
-
-
 def rendezvous(
     scenario: Scenario,
     uav: UAV,
@@ -483,32 +438,9 @@ def rendezvous(
     options = options or RendezvousOptions()
     ctx = Context(scenario, uav, ugv, options)
     deadline = start + time_limit
-    # Leapfrog's giant tour may repeat a point (a round trip on the road).
-    warm_starts = [Solution(_each_once(o), frozenset()) for o in warm]
     fraction = (leapfrog or LeapfrogOptions()).reach_fraction
-    found_starts = list(starts(ctx, tour, time_limit, fraction))
-    evaluated = {}
-    for sol in (*warm_starts, *found_starts):
-        if sol not in evaluated:
-            evaluated[sol] = evaluate(ctx, sol)
-    feasible = [(sol, f) for sol, f in evaluated.items() if f is not None]
-    if not feasible:
-        return None
-    # Where a search ends depends more on where it starts than on how short
-    # the start is: besides the shortest start, the search also runs from
-    # the shortest flown tour with each set of points the UGV drives to
-    # (the UAV flying everything; on a road, the UGV on its own points),
-    # each on the full budget, and the shortest result stands.
-    first = min(feasible, key=_cost)
-    seeds = [first] + [
-        (sol, evaluated[sol])
-        for sol in found_starts
-        if sol.order == found_starts[0].order
-        and sol != first[0]
-        and evaluated[sol] is not None
-    ]
     best = None
-    for sol, found in seeds:
+    for sol, found in seeds(ctx, warm, tour, time_limit, fraction):
         if best is not None and time.perf_counter() > deadline:
             break
         sol, found = improve(ctx, sol, found, deadline=deadline)
@@ -517,10 +449,7 @@ def rendezvous(
         )
         if best is None or found[0] < best[1][0] - 1e-6:
             best = (sol, found)
+    if best is None:
+        return None
     sol, found = best
     return build(ctx, sol, found[1], found[2])
-
-
-def _cost(start) -> float:
-    """The mission time of an evaluated start, s."""
-    return start[1][0]

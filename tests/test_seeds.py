@@ -1,0 +1,86 @@
+"""Where the meet-anywhere search starts: the starts share their time
+limit, the seeds are the shortest start and the shortest flown tour with
+each set of driven points, and the search keeps the shortest of what
+each seed gives."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from helpers import assert_valid, record_time_limits
+
+from uavugv import UAV, UGV
+from uavugv.experiments.suites import make_scenario
+from uavugv.planners.meetings import Context, evaluate
+from uavugv.planners.options import RendezvousOptions, TourOptions
+from uavugv.planners.rendezvous import improve, polish, rendezvous
+from uavugv.planners.seeds import seeds, starts
+
+
+def test_the_starts_share_their_time_limit(monkeypatch):
+    """The starts' tour calls (a road scenario has three) share one time
+    limit, each given what is left of it, no longer the whole limit each."""
+    limits = record_time_limits(
+        monkeypatch,
+        "solve_tour",
+        "uavugv.planners.seeds",
+        "uavugv.planners.leapfrog",
+    )
+    s = make_scenario("road", "small", 2)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions())
+    found = list(starts(ctx, TourOptions(time_limit=10.0), time_limit=2.0))
+    assert len(found) == 8  # four tours, each both ways
+    assert len(limits) == 3
+    assert all(0 < limit <= 2.0 for limit in limits)
+    assert limits[-1] < limits[0]
+
+
+@pytest.mark.parametrize(("suite", "index"), [("road", 2), ("free", 1)])
+def test_the_seeds_are_the_shortest_start_and_the_flown_tours(suite, index):
+    """The first seed is the shortest of the starts and the warm tour (the
+    first of them where two tie); the others are the other starts with the
+    first start's order (the shortest flown tour, with each set of driven
+    points), each feasible and once; a warm tour that repeats a point is
+    taken once."""
+    s = make_scenario(suite, "small", index)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions())
+    tour = TourOptions(time_limit=600.0)
+    found = list(starts(ctx, tour, 600.0))
+    warm = tuple(reversed(found[0].order))
+    picked = seeds(ctx, (warm + warm[:1],), tour, 600.0)
+    costs = [f[0] for f in (evaluate(ctx, sol) for sol in found) if f]
+    first, *others = picked
+    assert first[1][0] <= min(costs) + 1e-9
+    assert len(first[0].order) == s.n_points
+    assert others
+    assert all(sol.order == found[0].order for sol, _ in others)
+    assert all(sol != first[0] and f is not None for sol, f in others)
+    assert len({sol for sol, _ in picked}) == len(picked)
+
+
+@pytest.mark.parametrize(
+    ("suite", "index"), [("road", 10), ("free", 1), ("grid", 2)]
+)
+def test_the_search_keeps_the_shortest_of_its_seeds(suite, index):
+    """The search runs from each seed on a budget of its own and keeps the
+    shortest: its mission is the least of what each seed gives alone, so
+    never longer than the search from the shortest start alone, and on
+    these three scenarios (small road 10, free 1, grid 2) shorter: there
+    another seed's search ends below the shortest start's."""
+    s = make_scenario(suite, "small", index)
+    opts = RendezvousOptions(max_evals=3000)
+    tour = TourOptions(time_limit=600.0)
+    p = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour, options=opts)
+    assert_valid(p)
+    ctx = Context(s, UAV(), UGV(), opts)
+    ends = []
+    for sol, found in seeds(ctx, (), tour, 600.0):
+        _, done = improve(ctx, sol, found, deadline=math.inf)
+        done = polish(
+            ctx, done, max_evals=opts.polish_evals, deadline=math.inf
+        )
+        ends.append(done[0])
+    assert len(ends) >= 2
+    assert p.mission_time == pytest.approx(min(ends), abs=1e-6)
+    assert p.mission_time < ends[0] - 1.0
