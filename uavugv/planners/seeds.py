@@ -88,12 +88,11 @@ def seeds(
     if not feasible:
         return []
     first = min(feasible, key=_cost)
+    flown = found_starts[0].order
     return [first] + [
-        (sol, evaluated[sol])
-        for sol in found_starts
-        if sol.order == found_starts[0].order
-        and sol != first[0]
-        and evaluated[sol] is not None
+        seed
+        for seed in feasible
+        if seed[0].order == flown and seed[0] != first[0]
     ]
 
 
