@@ -33,6 +33,8 @@ def test_defaults_are_grouped():
     assert (o.tour.time_limit, o.tour.solution_limit) == (10.0, 300)
     assert (o.sortie.time_limit, o.sortie.solution_limit) == (2.0, 200)
     assert o.leapfrog == LeapfrogOptions(12, 500, 8, 0.95)
+    # One search from each of up to three seeds, as every plan was made.
+    assert (o.rendezvous.restarts, o.rendezvous.every_start) == (1, False)
 
 
 def test_overrides_by_group_and_field():
@@ -72,6 +74,8 @@ def test_toml_file(tmp_path):
         ("cover = 3", r"\[cover\] must be a table"),
         ("allow_ride = 'yes'", "true or false"),
         ("workers = -1", "whole number >= 0"),
+        ("[rendezvous]\nrestarts = 0", "rendezvous restarts must be a whole"),
+        ("[rendezvous]\nevery_start = 1", "every_start must be true or false"),
     ],
 )
 def test_bad_toml_is_one_line(tmp_path, text, message):

@@ -10,7 +10,7 @@ import math
 import pytest
 from helpers import assert_valid, record_time_limits
 
-from uavugv import UAV, UGV
+from uavugv import UAV, UGV, free_scenario
 from uavugv.experiments.suites import make_scenario
 from uavugv.planners.meetings import Context, evaluate
 from uavugv.planners.options import RendezvousOptions, TourOptions
@@ -84,3 +84,55 @@ def test_the_search_keeps_the_shortest_of_its_seeds(suite, index):
     assert len(ends) >= 2
     assert p.mission_time == pytest.approx(min(ends), abs=1e-6)
     assert p.mission_time < ends[0] - 1.0
+
+
+def test_every_start_holds_the_seeds_and_every_other_start():
+    """With ``every``, the seeds are the default's first, then every other
+    feasible start and warm tour, each once: the default's among them."""
+    s = make_scenario("road", "small", 2)
+    ctx = Context(s, UAV(), UGV(), RendezvousOptions())
+    tour = TourOptions(time_limit=600.0)
+    found = list(starts(ctx, tour, 600.0))
+    warm = (tuple(reversed(found[0].order)),)
+    some = seeds(ctx, warm, tour, 600.0)
+    every = seeds(ctx, warm, tour, 600.0, every=True)
+    assert every[0][0] == some[0][0]
+    assert {sol for sol, _ in some} < {sol for sol, _ in every}
+    feasible = {sol for sol in found if evaluate(ctx, sol) is not None}
+    assert feasible <= {sol for sol, _ in every}
+    assert len({sol for sol, _ in every}) == len(every)
+
+
+@pytest.mark.parametrize("every", [False, True], ids=["seeds", "every-start"])
+def test_restarts_keep_the_shortest_of_every_seed_and_draw(every):
+    """With two restarts (and with every start) the search runs from each
+    seed once with each random draw, the first draw the default's, and
+    keeps the shortest: its mission is the least of those searches run
+    one by one, so never longer than with one draw; the draws end apart
+    (the second is a search of its own), and the plan is feasible and
+    the same twice (counted budgets, seeded draws). Twelve free points,
+    so that the budget leaves rounds of ruin and recreate, which draw."""
+    s = free_scenario("small", 12, seed=2)
+    tour = TourOptions(time_limit=600.0)
+    opts = RendezvousOptions(
+        max_evals=2000, polish_evals=200, restarts=2, every_start=every
+    )
+    runs = [
+        rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour, options=opts)
+        for _ in range(2)
+    ]
+    assert_valid(runs[0])
+    assert runs[0].mission_time == runs[1].mission_time
+    ctx = Context(s, UAV(), UGV(), opts)
+    ends = {}
+    picked = seeds(ctx, (), tour, 600.0, every=every)
+    for k, (sol, found) in enumerate(picked):
+        for draw in (0, 1):
+            _, done = improve(ctx, sol, found, deadline=math.inf, seed=draw)
+            done = polish(
+                ctx, done, max_evals=opts.polish_evals, deadline=math.inf
+            )
+            ends[k, draw] = done[0]
+    least = min(ends.values())
+    assert runs[0].mission_time == pytest.approx(least, abs=1e-6)
+    assert any(ends[k, 0] != ends[k, 1] for k, _ in ends)

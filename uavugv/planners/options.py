@@ -36,6 +36,8 @@ by the step they steer, and loadable from a TOML file.
     max_work = 15000000
     neighbours = 8
     free_meets = true
+    restarts = 1             # more: a search per seed and random draw
+    every_start = false      # true: from every start, not three
 
 ``PlannerOptions.from_file("planner.toml")`` reads it (``uavugv plan ...
 --config planner.toml``); fields it leaves out keep their defaults.
@@ -201,7 +203,8 @@ class RendezvousOptions:
     max_evals
         Split evaluations one search may spend, local search and ruin and
         recreate together (a count, so plans are deterministic); the
-        search runs from up to three seeds, each on this budget
+        search runs from up to three seeds (``every_start``: up to ten),
+        ``restarts`` times each, each run on this budget
         (:func:`~uavugv.planners.rendezvous.rendezvous`). Default 30 000.
     max_work
         A cap on the legs the split may weigh over one search (each
@@ -218,6 +221,17 @@ class RendezvousOptions:
         Splits the final polish of the meeting places may spend
         (:func:`~uavugv.planners.rendezvous.polish`: in free terrain they
         move in steps, on a road to nearby nodes); 0: none. Default 4 000.
+    restarts
+        Searches from each seed, each with a random draw of its own (draw
+        ``r`` for the ``r``-th, the first the default's), each on its own
+        budget; the shortest mission is kept, so more restarts never give
+        a longer plan, for that many times the compute. Default 1.
+    every_start
+        Search from every feasible start
+        (:func:`~uavugv.planners.seeds.starts`, up to eight, and the warm
+        tours), not only from the shortest and the shortest flown tours:
+        never a longer plan, for up to three times the compute. Default
+        off.
     """
 
     split_spacing: float = 500.0
@@ -229,6 +243,8 @@ class RendezvousOptions:
     neighbours: int = 8
     free_meets: bool = True
     polish_evals: int = 4_000
+    restarts: int = 1
+    every_start: bool = False
 
     def __post_init__(self) -> None:
         _positive("rendezvous", "split_spacing", self.split_spacing)
@@ -238,16 +254,18 @@ class RendezvousOptions:
             "keep_labels",
             "max_evals",
             "neighbours",
+            "restarts",
         ):
             _whole("rendezvous", name, getattr(self, name))
         _whole(
             "rendezvous", "polish_evals", self.polish_evals, 0, "0: no polish"
         )
-        if not isinstance(self.free_meets, bool):
-            raise InputError(
-                f"rendezvous free_meets must be true or false, got "
-                f"{self.free_meets!r}"
-            )
+        for name in ("free_meets", "every_start"):
+            if not isinstance(getattr(self, name), bool):
+                raise InputError(
+                    f"rendezvous {name} must be true or false, got "
+                    f"{getattr(self, name)!r}"
+                )
 
 
 _GROUPS = {

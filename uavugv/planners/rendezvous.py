@@ -32,8 +32,9 @@ and descend again) keep the shorter mission, for a fixed number of
 evaluations (a count and a seeded random draw, so plans are
 deterministic; the time budget only caps it). It runs from the seeds of
 :mod:`uavugv.planners.seeds` (the shortest start, and the shortest flown
-tour with each set of driven points), each on a budget of its own, and
-the shortest result stands. Last, :func:`polish`
+tour with each set of driven points; with ``every_start``, every start),
+each on a budget of its own (``restarts`` times, each with its own random
+draw), and the shortest result stands. Last, :func:`polish`
 moves the meeting places the legs use (a pattern search on the split:
 the rule that placed them weighs only the UAV's detour).
 """
@@ -440,10 +441,16 @@ def rendezvous(
     deadline = start + time_limit
     fraction = (leapfrog or LeapfrogOptions()).reach_fraction
     best = None
-    for sol, found in seeds(ctx, warm, tour, time_limit, fraction):
+    every = options.every_start
+    runs = (
+        (start, draw)
+        for start in seeds(ctx, warm, tour, time_limit, fraction, every)
+        for draw in range(options.restarts)
+    )
+    for (sol, found), draw in runs:
         if best is not None and time.perf_counter() > deadline:
             break
-        sol, found = improve(ctx, sol, found, deadline=deadline)
+        sol, found = improve(ctx, sol, found, deadline=deadline, seed=draw)
         found = polish(
             ctx, found, max_evals=options.polish_evals, deadline=deadline
         )

@@ -69,14 +69,17 @@ def seeds(
     tour: TourOptions,
     time_limit: float,
     reach_fraction: float = LeapfrogOptions.reach_fraction,
+    every: bool = False,
 ) -> list:
     """The solutions the search runs from, each with its split
     (:func:`~uavugv.planners.meetings.evaluate`): the shortest of the
     ``warm`` giant tours (leapfrog's, each point once) and the
     :func:`starts`, first; then the starts with the first start's order
     (the shortest flown tour with each set of driven points) that are not
-    that one. Infeasible ones are left out; none at all where no start is
-    feasible. ``time_limit`` caps the starts' tour calls together."""
+    that one, or with ``every``, every other warm tour and start, in that
+    order. Infeasible ones are left out, and each solution comes once;
+    none at all where no start is feasible. ``time_limit`` caps the
+    starts' tour calls together."""
     # Leapfrog's giant tour may repeat a point (a round trip on the road).
     warm_starts = [Solution(_each_once(o), frozenset()) for o in warm]
     found_starts = list(starts(ctx, tour, time_limit, reach_fraction))
@@ -92,7 +95,7 @@ def seeds(
     return [first] + [
         seed
         for seed in feasible
-        if seed[0].order == flown and seed[0] != first[0]
+        if (every or seed[0].order == flown) and seed[0] != first[0]
     ]
 
 

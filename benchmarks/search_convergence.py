@@ -1,0 +1,152 @@
+"""Whether ``best`` is near the end of what its meet-anywhere search can
+find: the shipped plan against the same search given more compute in
+three ways (more random draws, every start, a larger budget).
+
+Usage::
+
+    python benchmarks/search_convergence.py [--peer-scenarios FOLDER]
+        [--jobs 2] [--out data/results/search-convergence.md]
+
+For each scenario (road type A small, road type B small and medium: the
+odd and the even road scenarios 01-10, and the authors' medium scenario
+with ``--peer-scenarios``) ``best`` plans it as shipped, and again with
+``rendezvous_restarts = 5`` (each seed searched with five random draws),
+``rendezvous_every_start`` (from every start, not three) and five times
+the search's evaluation and work budgets. Each variant only adds
+searches or budget to the shipped one, so none is longer; the time limit
+is raised so that the budgets, which are counts, end each search, and
+every plan is verified. If the extra compute buys little, the search has
+converged in its plan space: a much shorter plan needs a plan the space
+does not hold, not more search.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from uavugv.experiments.suites import PEER_VARIABLE, load, make_scenario
+from uavugv.planners.api import plan
+from uavugv.planners.options import RendezvousOptions
+from uavugv.verify import verify
+
+ROOT = Path(__file__).resolve().parents[1]
+
+_DEFAULT = RendezvousOptions()
+
+#: The variants: a name and the planner overrides over the shipped ones.
+VARIANTS = {
+    "shipped": {},
+    "5 draws": {"rendezvous_restarts": 5},
+    "every start": {"rendezvous_every_start": True},
+    "5x budget": {
+        "rendezvous_max_evals": 5 * _DEFAULT.max_evals,
+        "rendezvous_max_work": 5 * _DEFAULT.max_work,
+    },
+}
+
+#: Seconds a variant may take: enough for the counts to end every search.
+TIME_LIMIT = 3600.0
+
+#: The groups of scenarios: a label, the suite, the scale, the indices.
+GROUPS = (
+    ("road type A, small", "road", "small", (1, 3, 5, 7, 9)),
+    ("road type B, small", "road", "small", (2, 4, 6, 8, 10)),
+    ("road type B, medium", "road", "medium", (2, 4, 6, 8, 10)),
+)
+
+
+def _scenario(task):
+    suite, scale, index, folder = task
+    if suite == "peer":
+        return load(Path(folder) / f"{scale}.json")
+    return make_scenario(suite, scale, index)
+
+
+def run(task) -> dict:
+    """One scenario under every variant: mission (min) and compute (s)."""
+    s = _scenario(task)
+    row = {"scenario": s.name}
+    for name, overrides in VARIANTS.items():
+        limit = {} if not overrides else {"time_limit": TIME_LIMIT}
+        start = time.perf_counter()
+        p = plan(s, "best", **overrides, **limit)
+        seconds = time.perf_counter() - start
+        report = verify(p)
+        if not report.ok:
+            raise SystemExit(f"{s.name} {name}: plan fails the verifier")
+        row[name] = (p.metrics.mission_time / 60, seconds)
+    return row
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--peer-scenarios", type=Path, default=None)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=ROOT / "data/results/search-convergence.md",
+    )
+    args = parser.parse_args()
+    groups = [(g, [(su, sc, i, None) for i in ix]) for g, su, sc, ix in GROUPS]
+    folder = args.peer_scenarios or os.environ.get(PEER_VARIABLE)
+    if folder:
+        groups.append(("authors' medium", [("peer", "medium", 0, folder)]))
+    tasks = [t for _, ts in groups for t in ts]
+    with ProcessPoolExecutor(args.jobs) as pool:
+        rows = iter(list(pool.map(run, tasks)))
+    names = list(VARIANTS)
+    lines = [
+        "# Has the meet-anywhere search converged?",
+        "",
+        "Written by `python benchmarks/search_convergence.py`. `best` as",
+        "shipped against the same search with more compute: five random",
+        "draws per seed (`rendezvous_restarts = 5`), every start",
+        "(`rendezvous_every_start`), five times the evaluation and work",
+        "budgets. Mission in minutes, every plan verified; compute in",
+        "seconds on the machine that wrote this.",
+        "",
+        "| scenario | " + " | ".join(names) + " | least % | compute s |",
+        "|---|" + "---|" * (len(names) + 2),
+    ]
+    summary = []
+    for label, ts in groups:
+        got = [next(rows) for _ in ts]
+        for r in got:
+            least = min(r[n][0] for n in names)
+            cut = 100 * (1 - least / r["shipped"][0])
+            spent = " / ".join(f"{r[n][1]:.0f}" for n in names)
+            lines.append(
+                f"| {r['scenario']} | "
+                + " | ".join(f"{r[n][0]:.1f}" for n in names)
+                + f" | {cut:.2f} | {spent} |"
+            )
+        means = [statistics.mean(r[n][0] for r in got) for n in names]
+        least = statistics.mean(min(r[n][0] for n in names) for r in got)
+        summary.append((label, len(got), means, least))
+    lines += [
+        "",
+        "Mean mission per group, and the mean of each scenario's least:",
+        "",
+        "| group | n | " + " | ".join(names) + " | least | least % |",
+        "|---|---|" + "---|" * (len(names) + 2),
+    ]
+    for label, n, means, least in summary:
+        cut = 100 * (1 - least / means[0])
+        lines.append(
+            f"| {label} | {n} | "
+            + " | ".join(f"{m:.1f}" for m in means)
+            + f" | {least:.1f} | {cut:.2f} |"
+        )
+    lines.append("")
+    args.out.write_text("\n".join(lines), encoding="utf-8")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
