@@ -70,7 +70,7 @@ def _scenario(task):
 def run(task) -> dict:
     """One scenario under every variant: mission (min) and compute (s)."""
     s = _scenario(task)
-    row = {"scenario": s.name}
+    row = {"scenario": s.name if task[0] != "peer" else f"authors' {s.name}"}
     for name, overrides in VARIANTS.items():
         limit = {} if not overrides else {"time_limit": TIME_LIMIT}
         start = time.perf_counter()
@@ -109,9 +109,13 @@ def main() -> None:
         "draws per seed (`rendezvous_restarts = 5`), every start",
         "(`rendezvous_every_start`), five times the evaluation and work",
         "budgets. Mission in minutes, every plan verified; compute in",
-        "seconds on the machine that wrote this.",
+        "seconds on the machine that wrote this (two plans at a time).",
+        "Least %: how much shorter the shortest of the four is than the",
+        "shipped plan; small where the search has converged.",
         "",
-        "| scenario | " + " | ".join(names) + " | least % | compute s |",
+        "| scenario | "
+        + " | ".join(names)
+        + " | least % | compute s, each variant |",
         "|---|" + "---|" * (len(names) + 2),
     ]
     summary = []
