@@ -225,13 +225,14 @@ class RendezvousOptions:
         Searches from each seed, each with a random draw of its own (draw
         ``r`` for the ``r``-th, the first the default's), each on its own
         budget; the shortest mission is kept, so more restarts never give
-        a longer plan, for that many times the compute. Default 1.
+        a longer plan, for that many times the compute. Default 1. (The
+        one-UAV search; a fleet's relay searches once.)
     every_start
         Search from every feasible start
         (:func:`~uavugv.planners.seeds.starts`, up to eight, and the warm
         tours), not only from the shortest and the shortest flown tours:
-        never a longer plan, for up to three times the compute. Default
-        off.
+        never a longer plan, for about three times the compute. Default
+        off. (The one-UAV search, as ``restarts``.)
     """
 
     split_spacing: float = 500.0

@@ -443,8 +443,8 @@ def rendezvous(
     best = None
     every = options.every_start
     runs = (
-        (start, draw)
-        for start in seeds(ctx, warm, tour, time_limit, fraction, every)
+        (seed, draw)
+        for seed in seeds(ctx, warm, tour, time_limit, fraction, every)
         for draw in range(options.restarts)
     )
     for (sol, found), draw in runs:
