@@ -5,7 +5,7 @@ three ways (more random draws, every start, a larger budget).
 Usage::
 
     python benchmarks/search_convergence.py [--peer-scenarios FOLDER]
-        [--jobs 2] [--out data/results/search-convergence.md]
+        [--jobs 2] [--large] [--out data/results/search-convergence.md]
 
 For each scenario (road type A small, road type B small and medium: the
 odd and the even road scenarios 01-10, and the authors' medium scenario
@@ -17,7 +17,9 @@ searches or budget to the shipped one, so none is longer; the time limit
 is raised so that the budgets, which are counts, end each search, and
 every plan is verified. If the extra compute buys little, the search has
 converged in its plan space: a much shorter plan needs a plan the space
-does not hold, not more search.
+does not hold, not more search. With ``--large``, road type B large
+instead, as shipped and with every start on five times the budget
+(written to ``search-convergence-large.md``).
 """
 
 from __future__ import annotations
@@ -49,6 +51,15 @@ VARIANTS = {
     },
 }
 
+#: The variants of ``--large``: every start on five times the budget.
+LARGE_VARIANTS = {
+    "shipped": {},
+    "every start, 5x budget": {
+        **VARIANTS["5x budget"],
+        **VARIANTS["every start"],
+    },
+}
+
 #: Seconds a variant may take: enough for the counts to end every search.
 TIME_LIMIT = 3600.0
 
@@ -58,10 +69,11 @@ GROUPS = (
     ("road type B, small", "road", "small", (2, 4, 6, 8, 10)),
     ("road type B, medium", "road", "medium", (2, 4, 6, 8, 10)),
 )
+LARGE_GROUPS = (("road type B, large", "road", "large", (2, 4, 6, 8, 10)),)
 
 
 def _scenario(task):
-    suite, scale, index, folder = task
+    suite, scale, index, folder, _ = task
     if suite == "peer":
         return load(Path(folder) / f"{scale}.json")
     return make_scenario(suite, scale, index)
@@ -71,7 +83,7 @@ def run(task) -> dict:
     """One scenario under every variant: mission (min) and compute (s)."""
     s = _scenario(task)
     row = {"scenario": s.name if task[0] != "peer" else f"authors' {s.name}"}
-    for name, overrides in VARIANTS.items():
+    for name, overrides in task[4].items():
         limit = {} if not overrides else {"time_limit": TIME_LIMIT}
         start = time.perf_counter()
         p = plan(s, "best", **overrides, **limit)
@@ -87,31 +99,44 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--peer-scenarios", type=Path, default=None)
     parser.add_argument("--jobs", type=int, default=2)
-    parser.add_argument(
-        "--out",
-        type=Path,
-        default=ROOT / "data/results/search-convergence.md",
-    )
+    parser.add_argument("--large", action="store_true")
+    parser.add_argument("--out", type=Path, default=None)
     args = parser.parse_args()
-    groups = [(g, [(su, sc, i, None) for i in ix]) for g, su, sc, ix in GROUPS]
+    variants = LARGE_VARIANTS if args.large else VARIANTS
+    name = "search-convergence" + ("-large" if args.large else "")
+    out = args.out or ROOT / f"data/results/{name}.md"
+    groups = [
+        (g, [(su, sc, i, None, variants) for i in ix])
+        for g, su, sc, ix in (LARGE_GROUPS if args.large else GROUPS)
+    ]
     folder = args.peer_scenarios or os.environ.get(PEER_VARIABLE)
-    if folder:
-        groups.append(("authors' medium", [("peer", "medium", 0, folder)]))
+    if folder and not args.large:
+        peer = ("peer", "medium", 0, folder, variants)
+        groups.append(("authors' medium", [peer]))
     tasks = [t for _, ts in groups for t in ts]
     with ProcessPoolExecutor(args.jobs) as pool:
         rows = iter(list(pool.map(run, tasks)))
-    names = list(VARIANTS)
+    names = list(variants)
+    more = (
+        "every start on five times the evaluation and work budgets "
+        "(`rendezvous_every_start`, `rendezvous_max_evals`, "
+        "`rendezvous_max_work`)."
+        if args.large
+        else "five random draws per seed (`rendezvous_restarts = 5`), every "
+        "start (`rendezvous_every_start`), five times the evaluation and "
+        "work budgets."
+    )
     lines = [
-        "# Has the meet-anywhere search converged?",
+        "# Has the meet-anywhere search converged?"
+        + (" Road type B, large" if args.large else ""),
         "",
-        "Written by `python benchmarks/search_convergence.py`. `best` as",
-        "shipped against the same search with more compute: five random",
-        "draws per seed (`rendezvous_restarts = 5`), every start",
-        "(`rendezvous_every_start`), five times the evaluation and work",
-        "budgets. Mission in minutes, every plan verified; compute in",
+        f"Written by `python benchmarks/search_convergence.py"
+        f"{' --large' if args.large else ''}`. `best` as shipped against the "
+        f"same search with more compute: {more}",
+        "Mission in minutes, every plan verified; compute in",
         "seconds on the machine that wrote this (two plans at a time).",
-        "Least %: how much shorter the shortest of the four is than the",
-        "shipped plan; small where the search has converged.",
+        "Least %: how much shorter the shortest of the variants is than",
+        "the shipped plan; small where the search has converged.",
         "",
         "| scenario | "
         + " | ".join(names)
@@ -148,7 +173,7 @@ def main() -> None:
             + f" | {least:.1f} | {cut:.2f} |"
         )
     lines.append("")
-    args.out.write_text("\n".join(lines), encoding="utf-8")
+    out.write_text("\n".join(lines), encoding="utf-8")
     print("\n".join(lines))
 
 
