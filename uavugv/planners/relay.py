@@ -60,7 +60,6 @@ from .meetings import (
     Solution,
     _chains,
     _distances,
-    evaluate,
 )
 from .options import LeapfrogOptions, RendezvousOptions, TourOptions
 from .reuse import reuse, settled
@@ -341,7 +340,7 @@ def relay_mission(
     one-UAV plan's, :func:`warm_from`): (context, entries, legs, mission
     time), or ``None``."""
     from .rendezvous import improve, polish
-    from .seeds import starts
+    from .seeds import evaluated, shortest, starts
 
     if scenario.n_points == 0:
         return None
@@ -350,15 +349,13 @@ def relay_mission(
     options = options or RendezvousOptions()
     ctx = RelayContext(scenario, uav, ugv, options, chargers)
     fraction = (leapfrog or LeapfrogOptions()).reach_fraction
-    best = None
-    for sol in (*warm, *starts(ctx, tour, time_limit, fraction)):
-        found = evaluate(ctx, sol)
-        if found is not None and (best is None or found[0] < best[1][0]):
-            best = (sol, found)
-    if best is None:
+    feasible = evaluated(
+        ctx, (*warm, *starts(ctx, tour, time_limit, fraction))
+    )
+    if not feasible:
         return None
     deadline = start + time_limit
-    _sol, found = improve(ctx, *best, deadline=deadline)
+    _sol, found = improve(ctx, *shortest(feasible), deadline=deadline)
     found = polish(
         ctx, found, max_evals=options.polish_evals, deadline=deadline
     )

@@ -83,20 +83,33 @@ def seeds(
     # Leapfrog's giant tour may repeat a point (a round trip on the road).
     warm_starts = [Solution(_each_once(o), frozenset()) for o in warm]
     found_starts = list(starts(ctx, tour, time_limit, reach_fraction))
-    evaluated = {}
-    for sol in (*warm_starts, *found_starts):
-        if sol not in evaluated:
-            evaluated[sol] = evaluate(ctx, sol)
-    feasible = [(sol, f) for sol, f in evaluated.items() if f is not None]
+    feasible = evaluated(ctx, (*warm_starts, *found_starts))
     if not feasible:
         return []
-    first = min(feasible, key=_cost)
+    first = shortest(feasible)
     flown = found_starts[0].order
     return [first] + [
         seed
         for seed in feasible
         if (every or seed[0].order == flown) and seed[0] != first[0]
     ]
+
+
+def evaluated(ctx: Context, solutions) -> list:
+    """Each of ``solutions`` once (at its first place), with its split
+    (:func:`~uavugv.planners.meetings.evaluate`, on ``ctx``'s splitter),
+    the infeasible ones left out."""
+    found = {}
+    for sol in solutions:
+        if sol not in found:
+            found[sol] = evaluate(ctx, sol)
+    return [(sol, f) for sol, f in found.items() if f is not None]
+
+
+def shortest(feasible: list):
+    """The evaluated solution of least mission time (the first of those
+    that tie)."""
+    return min(feasible, key=_cost)
 
 
 def _cost(seed) -> float:
