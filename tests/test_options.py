@@ -35,6 +35,8 @@ def test_defaults_are_grouped():
     assert o.leapfrog == LeapfrogOptions(12, 500, 8, 0.95)
     # One search from each of up to three seeds, as every plan was made.
     assert (o.rendezvous.restarts, o.rendezvous.every_start) == (1, False)
+    # The granular local search, on tours of 40 points or more.
+    assert (o.rendezvous.granularity, o.rendezvous.granular_from) == (0.75, 40)
 
 
 def test_overrides_by_group_and_field():
@@ -76,6 +78,8 @@ def test_toml_file(tmp_path):
         ("workers = -1", "whole number >= 0"),
         ("[rendezvous]\nrestarts = 0", "rendezvous restarts must be a whole"),
         ("[rendezvous]\nevery_start = 1", "every_start must be true or false"),
+        ("[rendezvous]\ngranularity = -1", "granularity must be a number"),
+        ("[rendezvous]\ngranular_from = -2", "granular from must be a whole"),
     ],
 )
 def test_bad_toml_is_one_line(tmp_path, text, message):

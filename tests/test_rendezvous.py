@@ -23,10 +23,10 @@ from uavugv.planners.meetings import (
     evaluate,
     split,
 )
+from uavugv.planners.moves import moves_at
 from uavugv.planners.options import RendezvousOptions, TourOptions
 from uavugv.planners.rendezvous import (
     _REMEMBER,
-    _moves_at,
     _Search,
     build,
     improve,
@@ -204,7 +204,7 @@ def test_the_early_stop_costs_as_the_whole_split(suite, scale):
     search = _Search(ctx, math.inf)
     stopped = 0
     for i in range(0, len(sol.order), 3):
-        for cand in _moves_at(sol, i, search.near, ctx.can_drive):
+        for cand in moves_at(sol, i, search.near, ctx.can_drive):
             whole = evaluate(ctx, cand, found)
             quick = evaluate(ctx, cand, found, full=False)
             assert (whole is None) == (quick is None)

@@ -35,6 +35,8 @@ by the step they steer, and loadable from a TOML file.
     max_evals = 30000
     max_work = 15000000
     neighbours = 8
+    granularity = 0.75       # moves lengthening the tour by at most 0.75 edge
+    granular_from = 40       # points; smaller tours try every move
     free_meets = true
     restarts = 1             # more: a search per seed and random draw
     every_start = false      # true: from every start, not three
@@ -64,6 +66,16 @@ def _positive(group: str, name: str, value) -> None:
     if not (ok and math.isfinite(value) and value > 0):
         label = f"{group} {name}".strip().replace("_", " ")
         raise InputError(f"{label} must be positive, got {value!r}")
+
+
+def _not_negative(group: str, name: str, value, note: str) -> None:
+    """A finite number at least 0; ``note`` says what 0 means."""
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if not (ok and math.isfinite(value) and value >= 0):
+        label = f"{group} {name}".strip().replace("_", " ")
+        raise InputError(
+            f"{label} must be a number >= 0 ({note}), got {value!r}"
+        )
 
 
 def _whole(
@@ -214,6 +226,14 @@ class RendezvousOptions:
         about a minute. Default 15 000 000.
     neighbours
         Nearest points next to which a run of points may move. Default 8.
+    granularity
+        The local search tries only the moves that lengthen the giant tour
+        by at most this many times its mean edge
+        (:mod:`uavugv.planners.moves`), on tours of ``granular_from``
+        points or more; 0: every move. Default 0.75.
+    granular_from
+        Tours of fewer points try every move: a small tour's budget allows
+        many sweeps of the whole neighbourhood. Default 40.
     free_meets
         In free terrain, also meet between points (on the UAV's way, near
         a smoothed tour), not only at points. Default on.
@@ -242,6 +262,8 @@ class RendezvousOptions:
     max_evals: int = 30_000
     max_work: int = 15_000_000
     neighbours: int = 8
+    granularity: float = 0.75
+    granular_from: int = 40
     free_meets: bool = True
     polish_evals: int = 4_000
     restarts: int = 1
@@ -260,6 +282,10 @@ class RendezvousOptions:
             _whole("rendezvous", name, getattr(self, name))
         _whole(
             "rendezvous", "polish_evals", self.polish_evals, 0, "0: no polish"
+        )
+        _whole("rendezvous", "granular_from", self.granular_from, 0)
+        _not_negative(
+            "rendezvous", "granularity", self.granularity, "0: every move"
         )
         for name in ("free_meets", "every_start"):
             if not isinstance(getattr(self, name), bool):

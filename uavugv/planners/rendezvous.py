@@ -41,6 +41,7 @@ the rule that placed them weighs only the UAV's detour).
 
 from __future__ import annotations
 
+import math
 import random
 import time
 from collections import deque
@@ -62,6 +63,7 @@ from .meetings import (
     Solution,
     evaluate,
 )
+from .moves import moves_at, tour_length
 from .options import LeapfrogOptions, RendezvousOptions, TourOptions
 from .seeds import seeds
 from .timeline import MissionBuilder
@@ -111,46 +113,6 @@ def build(ctx: Context, sol: Solution, e: Entries, legs) -> Plan:
     return b.to_plan(s, "rendezvous", details)
 
 
-def _moves_at(sol: Solution, i: int, near, can_drive):
-    """Neighbours that change the tour at position ``i``: hand its point
-    to the other vehicle, move a run of 1-3 points starting there next to
-    a near point (either way round), or reverse the stretch between it
-    and a near point (2-opt)."""
-    order = list(sol.order)
-    p = order[i]
-    if can_drive[p]:
-        yield Solution(sol.order, sol.driven ^ {p})
-    for size in (1, 2, 3):
-        if i + size > len(order):
-            break
-        seg = order[i : i + size]
-        rest = order[:i] + order[i + size :]
-        where = {q: k for k, q in enumerate(rest)}
-        for q in near[seg[0]]:
-            k = where.get(q)
-            if k is None:
-                continue
-            runs = (seg, seg[::-1]) if size > 1 else (seg,)
-            for at in (k, k + 1):
-                for run in runs:
-                    yield Solution(
-                        tuple(rest[:at] + run + rest[at:]), sol.driven
-                    )
-    where = {q: k for k, q in enumerate(order)}
-    for q in near[p]:
-        k = where[q]
-        a, b = sorted((i, k))
-        if b - a > 1:
-            yield Solution(
-                tuple(
-                    order[: a + 1]
-                    + order[a + 1 : b + 1][::-1]
-                    + order[b + 1 :]
-                ),
-                sol.driven,
-            )
-
-
 def improve(
     ctx: Context, sol: Solution, found, *, deadline: float, seed: int = 0
 ):
@@ -160,7 +122,10 @@ def improve(
     never past ``deadline``, a ``time.perf_counter`` value, as a cap.
 
     The local search (``_Search.descend``) takes first improvements
-    among ``_moves_at`` of the points in a queue (at first the whole tour),
+    among the moves (:func:`~uavugv.planners.moves.moves_at`; on tours of
+    ``options.granular_from`` points or more only those that lengthen the
+    tour by at most ``options.granularity`` times its mean edge) of the
+    points in a queue (at first the whole tour),
     requeueing the points next to each change, until the queue is empty
     (so every point was looked at, and again after a change next to it; a
     further sweep of the whole tour measured worse, the budget being
@@ -206,6 +171,10 @@ class _Search:
         self.near = ranked[:, 1 : opts.neighbours + 1].tolist()
         # Ruins take up to this many of a point's neighbours.
         self.ruin = ranked[:, 1 : 2 * opts.neighbours + 1].tolist()
+        # The granular filter, on tours of granular_from points or more.
+        n = len(ctx.can_drive)
+        use = opts.granularity > 0 and n >= opts.granular_from
+        self.granularity = opts.granularity if use else 0.0
 
     def left(self) -> bool:
         """Whether evaluations and time remain."""
@@ -267,7 +236,9 @@ class _Search:
             p = waiting.popleft()
             queued.discard(p)
             i = sol.order.index(p)
-            for cand in _moves_at(sol, i, self.near, can_drive):
+            flown, limit = self.granular_limit(sol)
+            moves = moves_at(sol, i, self.near, can_drive, flown, limit)
+            for cand in moves:
                 trial = self._improves(cand, sol, found)
                 if trial is not None:
                     sol, found = cand, self._complete(cand, trial, found)
@@ -281,6 +252,17 @@ class _Search:
                 if not self.left():
                     break
         return sol, found
+
+    def granular_limit(self, sol: Solution):
+        """(flown, limit) for :func:`~uavugv.planners.moves.moves_at`:
+        the granular filter's bound on a move's lengthening, m, the
+        ``granularity`` times the mean edge of ``sol``'s tour; none (an
+        infinite limit) with the filter off."""
+        if not self.granularity:
+            return None, math.inf
+        flown = self.ctx.flown
+        mean_edge = tour_length(flown, sol.order) / (len(sol.order) + 1)
+        return flown, self.granularity * mean_edge
 
     def _spots(self, p, where, wide=False):
         """Tour positions next to ``p``'s near points (``where`` maps a
