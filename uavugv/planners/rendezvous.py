@@ -24,7 +24,10 @@ time of the plan :func:`build` makes.
 
 A local search (:func:`improve`) hands on-road points between the
 vehicles, moves runs of 1-3 points (Or-opt) and reverses stretches
-(2-opt), judged by the split, from a queue of points (each change queues
+(2-opt), judged by the split (on tours of ``granular_from`` points or
+more only the moves that lengthen the giant tour by at most
+``granularity`` times its mean edge, :mod:`uavugv.planners.moves`), from
+a queue of points (each change queues
 the points next to it) until the queue is empty; then
 rounds of ruin and recreate (remove a few neighbouring points, put each
 back where the split finds it cheapest, on the vehicle it finds cheapest,
