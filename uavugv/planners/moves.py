@@ -21,14 +21,15 @@ import math
 
 import numpy as np
 
+from ..solvers.tour import tour_length as closed_tour_length
 from .meetings import Solution
 
 
 def tour_length(flown: np.ndarray, order) -> float:
     """The flown length of the giant tour ``order`` from the depot back to
-    it, m (``flown``: row 0 the depot, row ``p + 1`` point ``p``)."""
-    rows = np.concatenate(([0], np.asarray(order, dtype=np.int64) + 1, [0]))
-    return float(flown[rows[:-1], rows[1:]].sum())
+    it, m (``flown``: row 0 the depot, row ``p + 1`` point ``p``): the
+    tour solver's closed tour through those rows."""
+    return closed_tour_length(flown, [0, *(p + 1 for p in order)])
 
 
 def moves_at(
