@@ -61,21 +61,15 @@ else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
 
-def _positive(group: str, name: str, value) -> None:
+def _positive(group: str, name: str, value, zero: str = "") -> None:
+    """A finite number above 0, or at least 0 where ``zero`` says what 0
+    means (in the message)."""
     ok = isinstance(value, (int, float)) and not isinstance(value, bool)
-    if not (ok and math.isfinite(value) and value > 0):
+    ok = ok and math.isfinite(value) and (value >= 0 if zero else value > 0)
+    if not ok:
         label = f"{group} {name}".strip().replace("_", " ")
-        raise InputError(f"{label} must be positive, got {value!r}")
-
-
-def _not_negative(group: str, name: str, value, note: str) -> None:
-    """A finite number at least 0; ``note`` says what 0 means."""
-    ok = isinstance(value, (int, float)) and not isinstance(value, bool)
-    if not (ok and math.isfinite(value) and value >= 0):
-        label = f"{group} {name}".strip().replace("_", " ")
-        raise InputError(
-            f"{label} must be a number >= 0 ({note}), got {value!r}"
-        )
+        must = f"be a number >= 0 ({zero})" if zero else "be positive"
+        raise InputError(f"{label} must {must}, got {value!r}")
 
 
 def _whole(
@@ -284,7 +278,7 @@ class RendezvousOptions:
             "rendezvous", "polish_evals", self.polish_evals, 0, "0: no polish"
         )
         _whole("rendezvous", "granular_from", self.granular_from, 0)
-        _not_negative(
+        _positive(
             "rendezvous", "granularity", self.granularity, "0: every move"
         )
         for name in ("free_meets", "every_start"):
