@@ -10,7 +10,14 @@ from uavugv import UAV, UGV
 from uavugv.experiments.suites import make_scenario
 from uavugv.planners.meetings import Context, Solution, split
 from uavugv.planners.options import RendezvousOptions, TourOptions
-from uavugv.planners.reuse import first_change, reuse, same_tail, shifted
+from uavugv.planners.reuse import (
+    Tail,
+    first_change,
+    reuse,
+    same_tail,
+    settled,
+    shifted,
+)
 from uavugv.planners.seeds import starts
 
 
@@ -63,6 +70,32 @@ def test_shifted_labels():
     assert shifted([(13.5, 5.0), (23.5, 8.0)], there) is None
     assert shifted([(13.5, 5.0), (24.5, 7.0)], there) is None
     assert shifted([(13.5, 5.0)], there) is None
+
+
+def test_settled_answers_the_same_with_a_memo():
+    """Rendezvous 0-5, the shared tail from 2 on (the base one entry
+    later), every label the base's 4 s later except at 4 in one case: the
+    shift (or None) at each step, the memo filled as the steps ask, and
+    the same answers read from it as weighed afresh."""
+    rendezvous = list(range(6))
+    chain = (list(range(8)), list(range(8)), list(range(8)))
+    base = {i + 1: [(10.0 * i, 5.0)] for i in range(6)}
+    for odd in (False, True):
+        front = {i: [(10.0 * i + 4.0, 5.0)] for i in range(6)}
+        if odd:
+            front[4] = [(44.0, 6.0)]
+        tail = Tail(2, 1, base)
+        memo: dict = {}
+        for jj in range(2, 5):
+            # Legs span two rendezvous at most: the one after jj starts
+            # from jj or jj - 1.
+            args = (jj, rendezvous, front, tail, chain, 2, 1e9)
+            plain = settled(*args)
+            assert settled(*args, memo=memo) == plain
+            assert settled(*args, memo=memo) == plain
+            wanted = None if jj == 2 or (odd and jj >= 4) else 4.0
+            assert plain == (None if wanted is None else pytest.approx(4.0))
+        assert set(memo) <= {2, 3, 4}
 
 
 @pytest.mark.parametrize("suite", ["free", "road"])

@@ -93,13 +93,25 @@ def reuse(e: Entries, base, rendezvous, full: bool, start: tuple):
 
 
 def settled(
-    jj, rendezvous, front, tail: Tail, chain_a, window, reach, times=1
+    jj,
+    rendezvous,
+    front,
+    tail: Tail,
+    chain_a,
+    window,
+    reach,
+    times=1,
+    memo=None,
 ):
     """The shift if every rendezvous that the one after ``jj`` can start a
     leg from (``split``'s own ``window`` and ``reach``) lies in the
     stretch ``tail`` shared with the base and holds the base's labels
     there, all later by one shift; else ``None`` (labels with ``times``
     times: :func:`shifted`).
+
+    ``memo``, a dict kept for one split, holds each rendezvous's shift
+    once weighed: its labels are final once labelled, and a split asks
+    again for most of them at the next rendezvous.
     """
     cum_a, next_a, prev_a = chain_a
     jn = rendezvous[jj + 1]
@@ -113,13 +125,29 @@ def settled(
             break
         if i < tail.start:
             return None
-        here, there = front.get(i), tail.fronts.get(i + tail.offset)
-        if here is None or there is None:
-            if here is not there:
-                return None
+        if memo is None or i not in memo:
+            moved = _shift_at(i, front, tail, times)
+            if memo is not None:
+                memo[i] = moved
+        else:
+            moved = memo[i]
+        if moved is _UNLABELLED:
             continue
-        moved = shifted(here, there, times=times)
         if moved is None or (shift is not None and abs(moved - shift) > 1e-6):
             return None
         shift = moved
     return shift
+
+
+#: A rendezvous unlabelled both here and in the base (no leg starts there).
+_UNLABELLED = object()
+
+
+def _shift_at(i, front, tail: Tail, times):
+    """Rendezvous ``i``'s labels against the base's: their shift, ``None``
+    if they are not the base's shifted, or the marker for a rendezvous
+    unlabelled in both."""
+    here, there = front.get(i), tail.fronts.get(i + tail.offset)
+    if here is None or there is None:
+        return _UNLABELLED if here is there else None
+    return shifted(here, there, times=times)
