@@ -22,6 +22,7 @@ from uavugv.planners.options import RendezvousOptions, TourOptions
 from uavugv.planners.relay import (
     RelayContext,
     build_relay,
+    prune_relay,
     relay_mission,
     relay_split,
     warm_from,
@@ -210,3 +211,34 @@ def test_relay_split_reusing_a_base_costs_as_a_fresh_one(suite, chargers):
         order.insert(rng.randrange(len(order) + 1), p)
         e = ctx.entries(Solution(tuple(order), base.driven))
         assert_reuse_costs_as_fresh(relay_split, ctx, e, (e0, fronts))
+
+
+def test_prune_relay_keeps_exactly_the_labels_no_earlier_one_dominates():
+    """Against every pair compared one by one: in landing order, a label
+    is kept if no label kept before it is no later in either time and
+    holds no less of either fuel; at most ``keep``, ties in landing
+    included (random labels on a coarse grid, so ties are common)."""
+    rng = random.Random(7)
+    for keep in (1, 3, 16):
+        for _ in range(200):
+            labels = [
+                (
+                    float(rng.randint(0, 6)),
+                    float(rng.randint(0, 6)),
+                    float(rng.randint(0, 4)),
+                    float(rng.randint(0, 4)),
+                    k,
+                )
+                for k in range(rng.randint(1, 12))
+            ]
+            brute: list = []
+            for lab in sorted(labels, key=lambda x: x[1]):
+                if len(brute) < keep and not any(
+                    k[0] <= lab[0]
+                    and k[1] <= lab[1]
+                    and k[2] >= lab[2]
+                    and k[3] >= lab[3]
+                    for k in brute
+                ):
+                    brute.append(lab)
+            assert prune_relay(list(labels), keep) == brute

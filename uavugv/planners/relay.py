@@ -91,19 +91,18 @@ def prune_relay(labels: list, keep: int) -> list:
     most ``keep``."""
     labels.sort(key=_by_landing)
     out: list = []
+    # Sorted by landing, every kept label lands no later than the next:
+    # only the other three are compared (a plain loop, the hot spot of the
+    # relay's split).
     for lab in labels:
-        a, land, f1, f2 = lab[0], lab[1], lab[2], lab[3]
-        if any(
-            k[0] <= a + 1e-9
-            and k[1] <= land + 1e-9
-            and k[2] >= f1 - 1e-9
-            and k[3] >= f2 - 1e-9
-            for k in out
-        ):
-            continue
-        out.append(lab)
-        if len(out) >= keep:
-            break
+        a, f1, f2 = lab[0] + 1e-9, lab[2] - 1e-9, lab[3] - 1e-9
+        for k in out:
+            if k[0] <= a and k[2] >= f1 and k[3] >= f2:
+                break
+        else:
+            out.append(lab)
+            if len(out) >= keep:
+                break
     return out
 
 
