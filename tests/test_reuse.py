@@ -72,11 +72,11 @@ def test_shifted_labels():
     assert shifted([(13.5, 5.0)], there) is None
 
 
-def test_settled_answers_the_same_with_a_memo():
+def test_settled_answers_the_same_from_its_shifts():
     """Rendezvous 0-5, the shared tail from 2 on (the base one entry
     later), every label the base's 4 s later except at 4 in one case: the
-    shift (or None) at each step, the memo filled as the steps ask, and
-    the same answers read from it as weighed afresh."""
+    shift (or None) at each step, the tail's shifts filled as the steps
+    ask, and the same answers read from them as weighed afresh."""
     rendezvous = list(range(6))
     chain = (list(range(8)), list(range(8)), list(range(8)))
     base = {i + 1: [(10.0 * i, 5.0)] for i in range(6)}
@@ -84,18 +84,19 @@ def test_settled_answers_the_same_with_a_memo():
         front = {i: [(10.0 * i + 4.0, 5.0)] for i in range(6)}
         if odd:
             front[4] = [(44.0, 6.0)]
-        tail = Tail(2, 1, base)
-        memo: dict = {}
+        tail = Tail(2, 1, base, {})
         for jj in range(2, 5):
             # Legs span two rendezvous at most: the one after jj starts
             # from jj or jj - 1.
+            plain = settled(
+                jj, rendezvous, front, Tail(2, 1, base, {}), chain, 2, 1e9
+            )
             args = (jj, rendezvous, front, tail, chain, 2, 1e9)
-            plain = settled(*args)
-            assert settled(*args, memo=memo) == plain
-            assert settled(*args, memo=memo) == plain
+            assert settled(*args) == plain
+            assert settled(*args) == plain
             wanted = None if jj == 2 or (odd and jj >= 4) else 4.0
             assert plain == (None if wanted is None else pytest.approx(4.0))
-        assert set(memo) <= {2, 3, 4}
+        assert set(tail.shifts) <= {2, 3, 4}
 
 
 @pytest.mark.parametrize("suite", ["free", "road"])

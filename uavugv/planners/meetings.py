@@ -293,7 +293,7 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
         e, base, rendezvous, full, (0.0, capacity, None, None)
     )
     chain_a = (cum_a, next_a, prev_a)
-    work, memo = 0, {}  # memo: each rendezvous's shift once weighed
+    work = 0
     for jj in range(first, len(rendezvous)):
         j = rendezvous[jj]
         la, lg = prev_a[j - 1], prev_g[j - 1]
@@ -362,7 +362,7 @@ def split(ctx: Context, e: Entries, base=None, full: bool = True):
             front[j] = prune_labels(labels, rate, rho, keep)
         if j >= tail.start and jj + 1 < len(rendezvous):
             shift = settled(
-                jj, rendezvous, front, tail, chain_a, window, reach, memo=memo
+                jj, rendezvous, front, tail, chain_a, window, reach
             )
             if shift is not None:
                 ctx.work += work

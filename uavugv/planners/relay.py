@@ -177,7 +177,6 @@ def relay_split(ctx: RelayContext, e: Entries, base=None, full: bool = True):
     rendezvous = [k for k in range(n) if site[k] >= 0]
     start = (0.0, 0.0, uav.capacity, uav.capacity, None, None, False)
     front, first, tail = reuse(e, base, rendezvous, full, start)
-    memo: dict = {}  # each rendezvous's shift, once weighed (settled)
     work = 0
     for jj in range(first, len(rendezvous)):
         j = rendezvous[jj]
@@ -219,15 +218,7 @@ def relay_split(ctx: RelayContext, e: Entries, base=None, full: bool = True):
         if j >= tail.start and jj + 1 < len(rendezvous):
             chain = (cum_a, next_a, prev_a)
             shift = settled(
-                jj,
-                rendezvous,
-                front,
-                tail,
-                chain,
-                window,
-                reach,
-                times=2,
-                memo=memo,
+                jj, rendezvous, front, tail, chain, window, reach, times=2
             )
             if shift is not None:
                 ctx.work += work

@@ -66,11 +66,16 @@ def shifted(here, there, tol=1e-6, times=1):
 class Tail(NamedTuple):
     """The stretch of entries a move left as the base's end: entries from
     ``start`` on are the base's ``offset`` places later, whose fronts are
-    ``fronts`` (``None``, ``start`` past the end: no stretch to stop on)."""
+    ``fronts`` (``None``, ``start`` past the end: no stretch to stop on).
+    ``shifts`` holds, for the one split the tail is made for, each
+    rendezvous's shift against the base once :func:`settled` has weighed
+    it: its labels are final once labelled, and the split asks again for
+    most of them at the next rendezvous."""
 
     start: int
     offset: int = 0
     fronts: dict | None = None
+    shifts: dict | None = None
 
 
 def reuse(e: Entries, base, rendezvous, full: bool, start: tuple):
@@ -89,29 +94,19 @@ def reuse(e: Entries, base, rendezvous, full: bool, start: tuple):
     if full:
         return front, max(first, 1), Tail(n)
     start = n - same_tail(base[0], e, m)
-    return front, max(first, 1), Tail(start, len(base[0].site) - n, base[1])
+    offset = len(base[0].site) - n
+    return front, max(first, 1), Tail(start, offset, base[1], {})
 
 
 def settled(
-    jj,
-    rendezvous,
-    front,
-    tail: Tail,
-    chain_a,
-    window,
-    reach,
-    times=1,
-    memo=None,
+    jj, rendezvous, front, tail: Tail, chain_a, window, reach, times=1
 ):
     """The shift if every rendezvous that the one after ``jj`` can start a
     leg from (``split``'s own ``window`` and ``reach``) lies in the
     stretch ``tail`` shared with the base and holds the base's labels
     there, all later by one shift; else ``None`` (labels with ``times``
-    times: :func:`shifted`).
-
-    ``memo``, a dict kept for one split, holds each rendezvous's shift
-    once weighed: its labels are final once labelled, and a split asks
-    again for most of them at the next rendezvous.
+    times: :func:`shifted`; each rendezvous weighed once, in
+    ``tail.shifts``).
     """
     cum_a, next_a, prev_a = chain_a
     jn = rendezvous[jj + 1]
@@ -125,12 +120,9 @@ def settled(
             break
         if i < tail.start:
             return None
-        if memo is None or i not in memo:
-            moved = _shift_at(i, front, tail, times)
-            if memo is not None:
-                memo[i] = moved
-        else:
-            moved = memo[i]
+        if i not in tail.shifts:
+            tail.shifts[i] = _shift_at(i, front, tail, times)
+        moved = tail.shifts[i]
         if moved is _UNLABELLED:
             continue
         if moved is None or (shift is not None and abs(moved - shift) > 1e-6):
