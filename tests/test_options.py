@@ -33,7 +33,7 @@ def test_defaults_are_grouped():
     assert (o.tour.time_limit, o.tour.solution_limit) == (10.0, 300)
     assert (o.sortie.time_limit, o.sortie.solution_limit) == (2.0, 200)
     assert o.leapfrog == LeapfrogOptions(12, 500, 8, 0.95)
-    # One search from each of up to three seeds, as every plan was made.
+    # One search from each seed (up to six), as every plan was made.
     assert (o.rendezvous.restarts, o.rendezvous.every_start) == (1, False)
     # The granular local search, on tours of 40 points or more.
     assert (o.rendezvous.granularity, o.rendezvous.granular_from) == (0.75, 40)

@@ -1,7 +1,7 @@
 """Where the meet-anywhere search starts: the starts share their time
-limit, the seeds are the shortest start and the shortest flown tour with
-each set of driven points, and the search keeps the shortest of what
-each seed gives."""
+limit, the seeds are the shortest start, the shortest flown tour and on a road
+the road-first tours, and the search keeps the shortest of what each seed
+gives."""
 
 from __future__ import annotations
 
@@ -15,7 +15,15 @@ from uavugv.experiments.suites import make_scenario
 from uavugv.planners.meetings import Context, evaluate
 from uavugv.planners.options import RendezvousOptions, TourOptions
 from uavugv.planners.rendezvous import improve, polish, rendezvous
-from uavugv.planners.seeds import seeds, starts
+from uavugv.planners.seeds import (
+    FLOWN,
+    FLOWN_ROAD,
+    ROAD_FIRST,
+    ROAD_FIRST_SORTIES,
+    kinds_of_starts,
+    seeds,
+    starts,
+)
 
 
 def test_the_starts_share_their_time_limit(monkeypatch):
@@ -37,25 +45,43 @@ def test_the_starts_share_their_time_limit(monkeypatch):
 
 
 @pytest.mark.parametrize(("suite", "index"), [("road", 2), ("free", 1)])
-def test_the_seeds_are_the_shortest_start_and_the_flown_tours(suite, index):
+def test_the_seeds_are_the_shortest_start_and_the_picked_tours(suite, index):
     """The first seed is the shortest of the starts and the warm tour (the
-    first of them where two tie); the others are the other starts with the
-    first start's order (the shortest flown tour, with each set of driven
-    points), each feasible and once; a warm tour that repeats a point is
-    taken once."""
+    first of them where two tie); the others are the shortest flown tour
+    (forwards; on a road with the UGV on its points) and on a road the four
+    road-first tours (both ways, without and with round trips), those that
+    are not the first, each feasible and once; a warm tour that repeats a
+    point is taken once."""
     s = make_scenario(suite, "small", index)
     ctx = Context(s, UAV(), UGV(), RendezvousOptions())
     tour = TourOptions(time_limit=600.0)
-    found = list(starts(ctx, tour, 600.0))
+    kinds = kinds_of_starts(ctx, tour, 600.0)
+    found = [sol for _, sol in kinds]
+    assert found == list(starts(ctx, tour, 600.0))
     warm = tuple(reversed(found[0].order))
     picked = seeds(ctx, (warm + warm[:1],), tour, 600.0)
     costs = [f[0] for f in (evaluate(ctx, sol) for sol in found) if f]
     first, *others = picked
     assert first[1][0] <= min(costs) + 1e-9
     assert len(first[0].order) == s.n_points
+    want = [kinds[0][1] if suite == "free" else kinds[2][1]]
+    if suite == "free":
+        assert [k for k, _ in kinds] == [FLOWN, FLOWN]
+    else:
+        assert [k for k, _ in kinds] == [
+            k
+            for k in (FLOWN, FLOWN_ROAD, ROAD_FIRST, ROAD_FIRST_SORTIES)
+            for _ in (0, 1)
+        ]
+        road_first = (ROAD_FIRST, ROAD_FIRST_SORTIES)
+        want += [sol for k, sol in kinds if k in road_first]
+        assert len(want) == 5
+    feasible = [sol for sol in want if evaluate(ctx, sol) is not None]
+    assert [sol for sol, _ in others] == [
+        sol for sol in dict.fromkeys(feasible) if sol != first[0]
+    ]
     assert others
-    assert all(sol.order == found[0].order for sol, _ in others)
-    assert all(sol != first[0] and f is not None for sol, f in others)
+    assert all(f is not None for _, f in others)
     assert len({sol for sol, _ in picked}) == len(picked)
 
 

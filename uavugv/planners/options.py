@@ -209,7 +209,8 @@ class RendezvousOptions:
     max_evals
         Split evaluations one search may spend, local search and ruin and
         recreate together (a count, so plans are deterministic); the
-        search runs from up to three seeds (``every_start``: up to ten),
+        search runs from up to two seeds in free terrain and six on a road
+        (``every_start``: up to ten),
         ``restarts`` times each, each run on this budget
         (:func:`~uavugv.planners.rendezvous.rendezvous`). Default 30 000.
     max_work
@@ -244,9 +245,9 @@ class RendezvousOptions:
     every_start
         Search from every feasible start
         (:func:`~uavugv.planners.seeds.starts`, up to eight, and the warm
-        tours), not only from the shortest and the shortest flown tours:
-        never a longer plan, for about three times the compute. Default
-        off. (The one-UAV search, as ``restarts``.)
+        tours), not only from the seeds (:func:`~uavugv.planners.seeds.seeds`):
+        never a longer plan, for a search from each start. Default off.
+        (The one-UAV search, as ``restarts``.)
     """
 
     split_spacing: float = 500.0

@@ -34,8 +34,9 @@ back where the split finds it cheapest, on the vehicle it finds cheapest,
 and descend again) keep the shorter mission, for a fixed number of
 evaluations (a count and a seeded random draw, so plans are
 deterministic; the time budget only caps it). It runs from the seeds of
-:mod:`uavugv.planners.seeds` (the shortest start, and the shortest flown
-tour with each set of driven points; with ``every_start``, every start),
+:mod:`uavugv.planners.seeds` (the shortest start, the shortest flown
+tour and on a road the road-first tours; with ``every_start``, every
+start),
 each on a budget of its own (``restarts`` times, each with its own random
 draw), and the shortest result stands. Last, :func:`polish`
 moves the meeting places the legs use (a pattern search on the split:

@@ -3,13 +3,19 @@
 
 :func:`starts` gives the initial solutions: the shortest flown tour with
 the UAV flying everything and with the UGV on its own points, and on a
-road the UGV's road tour with the UAV's points inserted, each in both
-directions. :func:`seeds` picks those the search runs from. Where a search
-ends depends more on where it starts than on how short the start is (on
-the authors' medium scenario, searched from each start alone, the best end
-came from the longest start, and the shortest start ended 16.7 min above
-it), so besides the shortest start (leapfrog's tour among them) the search
-also runs from the shortest flown tour with each set of driven points.
+road the UGV's road tour with the UAV's points inserted (with and without
+round trips from the road), each in both directions. :func:`seeds` picks
+those the search runs from. Where a search ends depends more on where it
+starts than on how short the start is (on the authors' medium scenario,
+searched from each start alone, the best end came from the longest start,
+and the shortest start ended 16.7 min above it), so besides the shortest
+start (leapfrog's tour among them) the search also runs from the shortest
+flown tour (on a road with the UGV on its points) and, on a road, from the
+road-first tours. Searched from every start, on the road suite the
+road-first tours' searches ended lowest on 25 of the 30 scenarios (the
+flown tours' up to 12 % above the best on large type B roads, targets off
+the road); on the street grid, where no target is on a street, the
+road-first tours are mostly infeasible and the flown tour is the seed.
 """
 
 from __future__ import annotations
@@ -37,8 +43,31 @@ def starts(
     """Initial solutions: the shortest flown tour with the UAV flying
     everything and with the UGV on its own points, and on a road the UGV's
     road tour with the UAV's points inserted (as in leapfrog, within
-    ``reach_fraction`` of the UAV's range); each in both directions.
-    ``time_limit`` caps the tour calls together: each gets what is left."""
+    ``reach_fraction`` of the UAV's range; without and with round trips
+    from the road), each in both directions. ``time_limit`` caps the tour
+    calls together: each gets what is left."""
+    for _kind, sol in kinds_of_starts(ctx, tour, time_limit, reach_fraction):
+        yield sol
+
+
+#: The kinds of start :func:`kinds_of_starts` names, in its order.
+FLOWN, FLOWN_ROAD, ROAD_FIRST, ROAD_FIRST_SORTIES = (
+    "flown",
+    "flown, the UGV on the road",
+    "road first",
+    "road first, with round trips",
+)
+
+
+def kinds_of_starts(
+    ctx: Context,
+    tour: TourOptions,
+    time_limit: float,
+    reach_fraction: float = LeapfrogOptions.reach_fraction,
+) -> list[tuple[str, Solution]]:
+    """The :func:`starts`, each with its kind (:data:`FLOWN`,
+    :data:`FLOWN_ROAD`, :data:`ROAD_FIRST`, :data:`ROAD_FIRST_SORTIES`),
+    each tour forwards then backwards."""
     s, g = ctx.scenario, ctx.ground
     clock = Budget(time_limit)
     flown = solve_tour(
@@ -47,20 +76,22 @@ def starts(
         solution_limit=tour.solution_limit,
     )
     on_road = frozenset(int(p) for p in np.flatnonzero(ctx.can_drive))
-    tours = [([k - 1 for k in flown.order[1:]], frozenset())]
+    tours = [(FLOWN, [k - 1 for k in flown.order[1:]], frozenset())]
     if s.road is not None:
-        tours.append((tours[0][0], on_road))
+        tours.append((FLOWN_ROAD, tours[0][1], on_road))
         reach = reach_fraction * ctx.uav.range
-        for sorties in (False, True):
+        for kind, sorties in ((ROAD_FIRST, False), (ROAD_FIRST_SORTIES, True)):
             limit = clock.cap(time_limit)
             order = road_first_tour(
                 g, ctx.flown, limit, tour.solution_limit, reach, sorties
             )
-            tours.append((order, on_road))
-    for order, driven in tours:
-        for way in (order, order[::-1]):
-            # A point the road-first tour repeats (a round trip) once.
-            yield Solution(_each_once(way), driven)
+            tours.append((kind, order, on_road))
+    # A point the road-first tour repeats (a round trip) once.
+    return [
+        (kind, Solution(_each_once(way), driven))
+        for kind, order, driven in tours
+        for way in (order, order[::-1])
+    ]
 
 
 def seeds(
@@ -74,24 +105,33 @@ def seeds(
     """The solutions the search runs from, each with its split
     (:func:`~uavugv.planners.meetings.evaluate`): the shortest of the
     ``warm`` giant tours (leapfrog's, each point once) and the
-    :func:`starts`, first; then the starts with the first start's order
-    (the shortest flown tour with each set of driven points) that are not
-    that one, or with ``every``, every other warm tour and start, in that
-    order. Infeasible ones are left out, and each solution comes once;
-    none at all where no start is feasible. ``time_limit`` caps the
-    starts' tour calls together."""
+    :func:`starts`, first; then the shortest flown tour (forwards; on a
+    road with the UGV on its points) and on a road the road-first tours
+    (both ways, without and with round trips), those that are not the
+    first; with ``every``, every other warm tour and
+    start, in that order. Infeasible ones are left out,
+    and each solution comes once; none at all where no start is feasible.
+    ``time_limit`` caps the starts' tour calls together."""
     # Leapfrog's giant tour may repeat a point (a round trip on the road).
     warm_starts = [Solution(_each_once(o), frozenset()) for o in warm]
-    found_starts = list(starts(ctx, tour, time_limit, reach_fraction))
-    feasible = evaluated(ctx, (*warm_starts, *found_starts))
+    kinds = kinds_of_starts(ctx, tour, time_limit, reach_fraction)
+    feasible = evaluated(ctx, (*warm_starts, *(sol for _, sol in kinds)))
     if not feasible:
         return []
     first = shortest(feasible)
-    flown = found_starts[0].order
+    # The shortest flown tour forwards (on a road with the UGV on its
+    # points: next to the road-first tours, the flown tour without them
+    # shortened none of the 63 road, grid and authors' scenarios searched
+    # from every start), and the road-first tours.
+    flown = FLOWN if ctx.scenario.road is None else FLOWN_ROAD
+    road_first = (ROAD_FIRST, ROAD_FIRST_SORTIES)
+    picked = {sol for kind, sol in kinds[::2] if kind == flown} | {
+        sol for kind, sol in kinds if kind in road_first
+    }
     return [first] + [
         seed
         for seed in feasible
-        if (every or seed[0].order == flown) and seed[0] != first[0]
+        if (every or seed[0] in picked) and seed[0] != first[0]
     ]
 
 
