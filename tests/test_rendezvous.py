@@ -142,7 +142,8 @@ def test_plans_verify_and_beat_leapfrog(suite, scale, index):
 
 
 def test_same_input_same_plan():
-    """Two runs give the same legs (the search is a count, not a clock)."""
+    """Two runs give the same legs (the search is a count, not a clock),
+    and so does a run that searches from its seeds in two processes."""
     s = make_scenario("road", "small", 4)
     # Limits that never bind (``helpers.UNBOUND``): the counts decide.
     tour = TourOptions(time_limit=600.0)
@@ -152,6 +153,12 @@ def test_same_input_same_plan():
     a = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour, options=opts)
     b = rendezvous(s, UAV(), UGV(), time_limit=3600, tour=tour, options=opts)
     assert a.uav_legs == b.uav_legs and a.ugv_legs == b.ugv_legs
+    # Searched from its seeds in two processes at once: the same plan.
+    c = rendezvous(
+        s, UAV(), UGV(), time_limit=3600, tour=tour, options=opts, workers=2
+    )
+    assert c.uav_legs == a.uav_legs and c.ugv_legs == a.ugv_legs
+    assert c.info.details == a.info.details
 
 
 def test_no_points_no_plan():

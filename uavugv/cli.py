@@ -300,8 +300,9 @@ def _plan_parser(sub) -> None:
         "--workers",
         type=int,
         metavar="N",
-        help="processes that plan a fleet's teams at once (default 0: one "
-        "per core; 1: one after another; the same plan either way)",
+        help="processes that plan a fleet's teams, or best's searches, at "
+        "once (default 0: one per core; 1: one after another; the same "
+        "plan either way)",
     )
     p.add_argument("--out", metavar="PLAN.json", help="write the plan")
     p.add_argument(

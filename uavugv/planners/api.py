@@ -275,6 +275,7 @@ def _best(
             options=options.rendezvous,
             warm=() if frog is None else (frog.info.details.order,),
             leapfrog=options.leapfrog,
+            workers=options.workers,
         )
     )
     if meet is not None:

@@ -6,7 +6,7 @@ by the step they steer, and loadable from a TOML file.
     time_limit = 60          # s, the whole planning
     allow_ride = true
     exact_up_to = 6          # best: exhaustive search up to 6 points
-    workers = 1              # processes for a fleet's teams; 0: a core each
+    workers = 1              # processes for teams and seeds; 0: a core each
 
     [cover]                  # set cover (paper-cp)
     time_limit = 60          # s, a cap
@@ -319,11 +319,13 @@ class PlannerOptions:
         is optimal in that plan space. 0 turns it off. Default 6 (about 2 s
         at 6 points).
     workers
-        Processes that plan a fleet's teams at once (the teams of several
-        UGVs, and the one-pair plan ``best`` weighs against them): 1, the
-        default, plans them one after another; 0 starts one per core (as
-        ``uavugv plan`` does). The plans are the same either way (each
-        team's budgets are counts, not seconds). The processes are
+        Processes that plan at once: a fleet's teams (the teams of several
+        UGVs, and the one-pair plan ``best`` weighs against them), and
+        ``best``'s meet-anywhere searches from their seeds (a team's own
+        searches run in its process): 1, the default, plans them one after
+        another; 0 starts one per core (as ``uavugv plan`` does). The plans
+        are the same either way (each team's and each search's budgets are
+        counts, not seconds). The processes are
         spawned, so a script that plans with ``workers != 1`` does so under
         ``if __name__ == "__main__":`` (notebooks need nothing); a
         daemonic process (a Dask worker) always plans its teams one after

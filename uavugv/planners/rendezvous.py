@@ -69,6 +69,7 @@ from .meetings import (
 )
 from .moves import moves_at, tour_length
 from .options import LeapfrogOptions, RendezvousOptions, TourOptions
+from .processes import in_processes, process_count
 from .seeds import seeds
 from .timeline import MissionBuilder
 
@@ -409,6 +410,7 @@ def rendezvous(
     options: RendezvousOptions | None = None,
     warm: tuple[tuple[int, ...], ...] = (),
     leapfrog: LeapfrogOptions | None = None,
+    workers: int = 1,
 ) -> Plan | None:
     """The meet-anywhere mission (module docstring), or ``None``.
 
@@ -417,6 +419,10 @@ def rendezvous(
     ``warm`` holds giant tours to start from as well (the leapfrog
     planner's, so that this search starts where that one ended);
     ``leapfrog`` the leapfrog options its road-first starts share.
+    ``workers`` processes search from the seeds at once (0: one per core;
+    :func:`~uavugv.planners.processes.process_count`): each search's
+    budget is a count, so the plan is the one a single process finds as
+    long as the time limit does not bind.
     """
     if scenario.n_points == 0:
         return None
@@ -426,23 +432,55 @@ def rendezvous(
     ctx = Context(scenario, uav, ugv, options)
     deadline = start + time_limit
     fraction = (leapfrog or LeapfrogOptions()).reach_fraction
-    best = None
-    every = options.every_start
-    runs = (
-        (seed, draw)
-        for seed in seeds(ctx, warm, tour, time_limit, fraction, every)
-        for draw in range(options.restarts)
+    found_seeds = seeds(
+        ctx, warm, tour, time_limit, fraction, options.every_start
     )
-    for (sol, found), draw in runs:
-        if best is not None and time.perf_counter() > deadline:
-            break
-        sol, found = improve(ctx, sol, found, deadline=deadline, seed=draw)
-        found = polish(
-            ctx, found, max_evals=options.polish_evals, deadline=deadline
-        )
+    runs = [
+        (seed, draw)
+        for seed in found_seeds
+        for draw in range(options.restarts)
+    ]
+    processes = process_count(workers, len(runs))
+    if processes > 1:
+        # The deadline travels as a wall-clock time: process clocks differ.
+        until = time.time() + max(deadline - time.perf_counter(), 0.0)
+        job = (scenario, uav, ugv, options, until)
+        tasks = [(sol, draw, *job) for (sol, _), draw in runs]
+        ended = in_processes(_search_job, tasks, processes)
+    else:
+        ended = []
+        for (sol, found), draw in runs:
+            if ended and time.perf_counter() > deadline:
+                break
+            ended.append(_search(ctx, sol, found, draw, deadline))
+    best = None
+    for sol, found in ended:
         if best is None or found[0] < best[1][0] - 1e-6:
             best = (sol, found)
     if best is None:
         return None
     sol, found = best
     return build(ctx, sol, found[1], found[2])
+
+
+def _search(ctx: Context, sol: Solution, found, draw: int, deadline: float):
+    """One search from a seed: :func:`improve` with random draw ``draw``,
+    then :func:`polish`; returns the solution and its split."""
+    sol, found = improve(ctx, sol, found, deadline=deadline, seed=draw)
+    found = polish(
+        ctx, found, max_evals=ctx.options.polish_evals, deadline=deadline
+    )
+    return sol, found
+
+
+def _search_job(sol, draw, scenario, uav, ugv, options, until):
+    """:func:`_search` in a process of its own, due by ``until`` (a
+    ``time.time`` value): the context built again and the seed's split
+    found again (the same, a split being deterministic); the split's
+    fronts are left out of the result, :func:`build` not needing them."""
+    ctx = Context(scenario, uav, ugv, options)
+    deadline = time.perf_counter() + max(until - time.time(), 0.0)
+    sol, (cost, e, legs, _fronts) = _search(
+        ctx, sol, evaluate(ctx, sol), draw, deadline
+    )
+    return sol, (cost, e, legs, None)

@@ -168,6 +168,9 @@ def _team_job(team, whole, scenario, fleet, method, plan_one, *rest):
     the ``whole``-scenario pair's is speculative (``_whole_pair``), and
     skipped (``None``) if it starts with less than ``floor`` left."""
     plan_args, until, floor = rest
+    # The teams hold the cores: each plans its searches in its process.
+    options = replace(plan_args["options"], workers=1)
+    plan_args = {**plan_args, "options": options}
     left = until - time.time()
     if whole and left < floor:
         return None  # queued too long: skipped, as one after another
