@@ -474,8 +474,8 @@ def _search(ctx: Context, sol: Solution, found, draw: int, deadline: float):
 
 
 def _search_job(sol, draw, scenario, uav, ugv, options, until):
-    """:func:`_search` in a process of its own, due by ``until`` (a
-    ``time.time`` value): the context built again and the seed's split
+    """One search from a seed in a process of its own, due by ``until``
+    (a ``time.time`` value): the context built again and the seed's split
     found again (the same, a split being deterministic); the split's
     fronts are left out of the result, :func:`build` not needing them."""
     ctx = Context(scenario, uav, ugv, options)
