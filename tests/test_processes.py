@@ -7,9 +7,10 @@ import multiprocessing
 import os
 import subprocess
 import sys
+import time
 import types
 
-from uavugv.planners.processes import process_count
+from uavugv.planners.processes import process_count, wall_clock
 
 
 def test_process_count(monkeypatch):
@@ -59,3 +60,10 @@ def test_an_unguarded_script_is_told_how_to_plan_in_processes(tmp_path):
         "    print('valid' if uavugv.verify(p).ok else 'invalid')\n",
     )
     assert done.stdout.strip() == "valid", done.stderr[-2000:]
+
+
+def test_a_deadline_travels_as_wall_clock_time():
+    """A deadline 10 s ahead on this process's clock is 10 s ahead on the
+    wall clock that other processes read."""
+    ahead = wall_clock(time.perf_counter() + 10.0) - time.time()
+    assert 9.0 < ahead <= 10.0

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -45,6 +46,12 @@ def process_count(requested: int, tasks: int) -> int:
         return 1
     cores = os.cpu_count() or 1
     return max(1, min(requested or cores, tasks))
+
+
+def wall_clock(deadline: float) -> float:
+    """A ``time.perf_counter`` deadline as a ``time.time`` value, to hand
+    to another process: process clocks differ, wall time does not."""
+    return time.time() + (deadline - time.perf_counter())
 
 
 def in_processes(

@@ -69,7 +69,7 @@ from .meetings import (
 )
 from .moves import moves_at, tour_length
 from .options import LeapfrogOptions, RendezvousOptions, TourOptions
-from .processes import in_processes, process_count
+from .processes import in_processes, process_count, wall_clock
 from .seeds import seeds
 from .timeline import MissionBuilder
 
@@ -442,8 +442,7 @@ def rendezvous(
     ]
     processes = process_count(workers, len(runs))
     if processes > 1:
-        # The deadline travels as a wall-clock time: process clocks differ.
-        until = time.time() + max(deadline - time.perf_counter(), 0.0)
+        until = wall_clock(deadline)
         job = (scenario, uav, ugv, options, until)
         tasks = [(sol, draw, *job) for (sol, _), draw in runs]
         ended = in_processes(_search_job, tasks, processes)

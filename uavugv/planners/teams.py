@@ -72,7 +72,7 @@ from .blocks import fly_in_blocks, fly_in_turn
 from .depot_help import one_uav_option, time_left, with_depot_helpers, within
 from .pairs import fly_together
 from .paper import shared_paper_plans
-from .processes import in_processes, process_count
+from .processes import in_processes, process_count, wall_clock
 from .relay import relay_team
 from .roads import on_the_finest_road
 from .sectors import Team, divide, sub_scenario, to_fleet_ids
@@ -130,7 +130,7 @@ def _plan_fleet(scenario, fleet, method, plan_one, plan_args) -> FleetPlan:
         # bound would have ruled out as the serial path does). The
         # deadline travels as a wall-clock time: process clocks differ,
         # and a team queued behind others starts late.
-        until = _wall(deadline)
+        until = wall_clock(deadline)
         job = (scenario, fleet, method, plan_one, plan_args, until, floor)
         tasks = [(team, team is whole, *job) for team in teams]
         planned = in_processes(_team_job, tasks, workers)
@@ -192,11 +192,6 @@ def _whole_pair(scenario, fleet, team, method, plan_one, plan_args, deadline):
         )
     except (InfeasibleError, InputError):
         return None
-
-
-def _wall(deadline: float) -> float:
-    """A ``time.perf_counter`` deadline as a ``time.time`` value."""
-    return time.time() + time_left(deadline)
 
 
 def _teams_plan(scenario, fleet, method, planned) -> FleetPlan:
