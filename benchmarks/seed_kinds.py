@@ -40,6 +40,7 @@ from uavugv.planners.seeds import (
     FLOWN_ROAD,
     ROAD_FIRST,
     ROAD_FIRST_SORTIES,
+    ROAD_SEEDS,
     evaluated,
     kinds_of_starts,
     shortest,
@@ -56,12 +57,10 @@ TOUR_LIMIT = 600.0
 WAYS = ("forwards", "backwards")
 
 #: The rules: a name and the labels of the seeds besides the shortest
-#: start. "shipped" is today's rule; "previous" the rule before the
-#: road-first seeds.
+#: start. "shipped" is the rule of :func:`~uavugv.planners.seeds.seeds`
+#: on a road; "previous" the rule before the road-first seeds.
 ROAD_FIRST_LABELS = tuple(
-    f"{kind}, {way}"
-    for kind in (ROAD_FIRST, ROAD_FIRST_SORTIES)
-    for way in WAYS
+    f"{kind}, {way}" for kind in ROAD_SEEDS for way in WAYS
 )
 RULES = {
     "shipped": (f"{FLOWN_ROAD}, forwards", *ROAD_FIRST_LABELS),

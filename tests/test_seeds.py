@@ -20,6 +20,7 @@ from uavugv.planners.seeds import (
     FLOWN_ROAD,
     ROAD_FIRST,
     ROAD_FIRST_SORTIES,
+    ROAD_SEEDS,
     kinds_of_starts,
     seeds,
     starts,
@@ -74,6 +75,7 @@ def test_the_seeds_are_the_shortest_start_and_the_picked_tours(suite, index):
             for _ in (0, 1)
         ]
         road_first = (ROAD_FIRST, ROAD_FIRST_SORTIES)
+        assert road_first == ROAD_SEEDS
         want += [sol for k, sol in kinds if k in road_first]
         assert len(want) == 5
     feasible = [sol for sol in want if evaluate(ctx, sol) is not None]

@@ -94,6 +94,12 @@ def kinds_of_starts(
     ]
 
 
+#: The kinds of start :func:`seeds` searches from on a road (both ways),
+#: besides the shortest start and the flown tour with the UGV on its
+#: points (forwards).
+ROAD_SEEDS = (ROAD_FIRST, ROAD_FIRST_SORTIES)
+
+
 def seeds(
     ctx: Context,
     warm: tuple[tuple[int, ...], ...],
@@ -123,10 +129,14 @@ def seeds(
     # points: next to the road-first tours, the flown tour without them
     # shortened none of the 63 road, grid and authors' scenarios searched
     # from every start), and the road-first tours.
+    # Leapfrog's tour is not a seed of its own on a road: searched from
+    # every start it ended lowest on road type B medium-08 and -06 only
+    # (-1.2 min on that group's mean), and as a seed it took about a
+    # quarter more compute, so that road large-06 hit the 120 s limit
+    # (386.4 against 382.4 min) on one core.
     flown = FLOWN if ctx.scenario.road is None else FLOWN_ROAD
-    road_first = (ROAD_FIRST, ROAD_FIRST_SORTIES)
     picked = {sol for kind, sol in kinds[::2] if kind == flown} | {
-        sol for kind, sol in kinds if kind in road_first
+        sol for kind, sol in kinds if kind in ROAD_SEEDS
     }
     return [first] + [
         seed
