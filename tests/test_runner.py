@@ -8,9 +8,17 @@ from pathlib import Path
 
 import pytest
 
+import uavugv
 import uavugv.experiments.runner as runner
 from uavugv.experiments.reproduce import build_tasks
-from uavugv.experiments.runner import keep_result, run_task, work_of
+from uavugv.experiments.runner import (
+    keep_result,
+    run_task,
+    run_tasks,
+    work_of,
+)
+from uavugv.experiments.suites import load
+from uavugv.solvers.bounds import mission_lower_bound
 
 
 @pytest.fixture(scope="module")
@@ -81,3 +89,31 @@ def test_a_local_worker_that_dies_loses_no_plan(tasks, tmp_path, monkeypatch):
         written = task["plan_path" if row["feasible"] else "refused_path"]
         assert Path(written).exists()
         assert row["valid"] or not row["feasible"]
+
+
+def test_a_plan_read_back_holds_the_bound_of_its_scenario(tmp_path):
+    """A resumed run weighs a plan on disk with the bound of the task's
+    scenario, not of the plan's road: a meet-anywhere plan records its
+    road split into pieces, on which the subtree bound differs (road
+    medium-02), and the row would then not be the fresh run's."""
+    tasks = build_tasks(
+        ("road",),
+        ("medium",),
+        2,
+        ("paper-greedy",),
+        ("rate",),
+        tmp_path / "results",
+        tmp_path / "scenarios",
+        20.0,
+    )
+    task = next(t for t in tasks if t["scenario"] == "medium-02")
+    s = load(task["scenario_path"])
+    p = uavugv.plan(s, "paper-greedy")
+    split = p.replace(scenario=s.replace(road=s.road.split(500.0)))
+    Path(task["plan_path"]).parent.mkdir(parents=True, exist_ok=True)
+    split.save(task["plan_path"])
+    bound = mission_lower_bound(s, p.uav, p.ugv).bound
+    on_split = mission_lower_bound(split.scenario, p.uav, p.ugv).bound
+    assert abs(on_split - bound) > 1.0  # the case: the two differ
+    (row,) = run_tasks([task], jobs=1, progress=False)
+    assert row["lower_bound_min"] == round(bound / 60, 4)

@@ -159,26 +159,30 @@ def _failed_row(task: dict, exc: BaseException) -> dict:
     return _row(task, reason=reason[:300])
 
 
-def _current_bound(p) -> float:
+def _current_bound(task: dict, p) -> float:
     """The bound of this release on a plan read from a file, s: the one the
     file records may come from an older release (a resumed run reads plans
-    written before)."""
+    written before). It is the bound on the task's scenario, not on the
+    plan's: a meet-anywhere plan records its road split into pieces, and
+    the subtree bound depends on how the road is cut into edges (road
+    medium-02: 192.06 min on the scenario, 192.20 on its plan's road)."""
+    scenario = load(task["scenario_path"])
     if hasattr(p, "fleet"):
         return fleet_lower_bound(
-            p.scenario,
+            scenario,
             p.fleet.uavs,
             p.fleet.ugvs,
             chargers=max(p.fleet.chargers),
             carry=max(p.fleet.carry),
         ).bound
-    return mission_lower_bound(p.scenario, p.uav, p.ugv).bound
+    return mission_lower_bound(scenario, p.uav, p.ugv).bound
 
 
 def _done_row(task: dict) -> dict | None:
     """The row of a task whose result is already on disk."""
     if Path(task["plan_path"]).exists():
         p = load_plan(task["plan_path"])
-        return _row(task, p, bound=_current_bound(p))
+        return _row(task, p, bound=_current_bound(task, p))
     if Path(task["refused_path"]).exists():
         refused = read_json(task["refused_path"])
         return _row(
