@@ -104,3 +104,21 @@ def test_no_subtree_bound_on_a_ring_or_without_a_road():
     s = Scenario((0.0, 0.0), off, ring)
     assert _bound(s) == 0.0
     assert _bound(Scenario((0.0, 0.0), np.array([[14e3, 0.0]]))) == 0.0
+
+
+@pytest.mark.parametrize("seed", range(2))
+def test_on_a_split_road_still_below_the_unsplit_optimum(seed):
+    """The same road cut into 1.2 km pieces: its bound is still below the
+    exhaustive optimum and ``best`` on the unsplit road (the split leaves
+    the road and its plans as they were), and no lower than the unsplit
+    road's: both grids take every node, so each cell of the split road
+    lies in a cell of the unsplit one."""
+    rng = np.random.default_rng(seed)
+    s = _line(14e3, 3.5e3, [[7e3, 0.0], [14e3, 0.0]])
+    off = np.c_[rng.uniform(6e3, 16e3, 3), rng.uniform(1e3, 5e3, 3)]
+    s = s.replace(points=np.vstack([s.points, off]))
+    split = s.replace(road=s.road.split(1.2e3))
+    assert len(split.road.nodes) > len(s.road.nodes)
+    bound = _bound(split)
+    assert bound >= _bound(s)
+    assert_below_optimum_and_best(s, bound, time_limit=8)

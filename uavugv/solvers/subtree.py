@@ -54,6 +54,16 @@ far cannot lower it and is skipped without a Held and Karp ascent, so
 only the cells along the crossing of the two terms need one. The grid is
 as fine as :data:`MAX_CELLS` allows.
 
+**On a split road.** Cutting an edge into collinear pieces
+(:meth:`~uavugv.model.scenario.RoadNetwork.split`) leaves the road and
+every plan on it as they were: the argument above never asks a turning
+point to be a node. The new nodes refine the grid, so the cells
+pin the turning points closer and the bound is mostly a little higher
+(road medium-02: 192.06 min, 192.20 split every 500 m; at most 1.7 min
+more on the road suite's small and medium scenarios; lower where the
+longer paths need a wider step), and each bounds every plan on the
+unsplit road.
+
 On a road that is not a tree the bound is 0; with several UAVs or UGVs it
 is not used (:func:`~uavugv.solvers.bounds.fleet_lower_bound`).
 """
