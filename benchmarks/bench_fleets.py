@@ -3,7 +3,7 @@ and UGVs on the free and road suites (medium and large).
 
 Usage::
 
-    python benchmarks/bench_fleets.py [--count 5] [--jobs 2]
+    python benchmarks/bench_fleets.py [--count 5] [--jobs 2] [--workers 1]
         [--suites free road] [--scales medium large]
         [--fleets 1x1c1 2x1c1 ...] [--methods paper-cp best]
         [--name fleets]
@@ -41,6 +41,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--count", type=int, default=5)
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument(
+        "--workers",
+        type=int,
+        default=1,
+        help="processes per plan (--jobs 1 --workers 2: a plan on 2 cores)",
+    )
     parser.add_argument("--time-limit", type=float, default=120.0)
     parser.add_argument("--suites", nargs="+", default=["free", "road"])
     parser.add_argument("--scales", nargs="+", default=["medium", "large"])
@@ -69,6 +75,7 @@ def main() -> None:
         methods=tuple(args.methods),
         fleets=fleets,
         jobs=args.jobs,
+        workers=args.workers,
         out="data/results",
         name=args.name,
         time_limit=args.time_limit,

@@ -6,6 +6,7 @@ import re
 import pytest
 
 import uavugv.experiments.runner as runner
+from uavugv import InputError
 from uavugv.cli import main
 from uavugv.experiments.reproduce import COLUMNS, read_results, reproduce
 from uavugv.views.scene3d import free_port
@@ -310,3 +311,19 @@ def test_a_worker_killed_mid_run_loses_no_plan(tmp_path):
         r["reason"] for r in rows
     ]
     assert all((out / r["plan"]).exists() for r in rows)
+
+
+@pytest.mark.parametrize("bad", [{"jobs": 0}, {"workers": 0}])
+def test_no_jobs_or_workers_is_refused_in_one_line(bad, tmp_path):
+    name = next(iter(bad))
+    with pytest.raises(InputError, match=f"^{name} must be at least 1"):
+        reproduce(
+            suites=("free",),
+            scales=("small",),
+            count=1,
+            methods=("ugv-only",),
+            out=tmp_path,
+            scenarios=tmp_path / "scenarios",
+            progress=False,
+            **bad,
+        )

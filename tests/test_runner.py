@@ -117,3 +117,29 @@ def test_a_plan_read_back_holds_the_bound_of_its_scenario(tmp_path):
     assert abs(on_split - bound) > 1.0  # the case: the two differ
     (row,) = run_tasks([task], jobs=1, progress=False)
     assert row["lower_bound_min"] == round(bound / 60, 4)
+
+
+def test_a_task_may_plan_on_two_cores(tasks, monkeypatch):
+    """A task's ``workers`` reaches the planner (``reproduce(jobs=1,
+    workers=2)`` plans one task at a time on two cores), and its plan is
+    the one-process plan, verified."""
+    seen = []
+
+    def recording_plan(*args, **kwargs):
+        seen.append(kwargs["workers"])
+        return uavugv.plan(*args, **kwargs)
+
+    monkeypatch.setattr(runner, "plan", recording_plan)
+    small = load(tasks[0]["scenario_path"])
+    work = {
+        **work_of(tasks[0]),
+        "scenario_data": uavugv.model.io.scenario_to_dict(
+            small.replace(points=small.points[:6])
+        ),
+        "method": "best",
+    }
+    one = run_task(work)
+    two = run_task({**work, "workers": 2})
+    assert seen == [1, 2]
+    assert one["row"]["valid"] and two["row"]["valid"]
+    assert two["row"]["mission_time_min"] == one["row"]["mission_time_min"]

@@ -120,6 +120,7 @@ def reproduce(
     methods=METHODS,
     recharges=("rate",),
     jobs: int = 2,
+    workers: int = 1,
     executor=None,
     out="data/results",
     scenarios="data/scenarios",
@@ -139,6 +140,11 @@ def reproduce(
         many scenarios per scale (1-10), methods, recharge models.
     jobs
         Local worker processes when no executor is given. Default 2.
+    workers
+        Processes each plan may use (``workers`` of
+        :class:`~uavugv.planners.options.PlannerOptions`). Default 1: the
+        jobs use the cores. ``jobs=1, workers=2`` plans one task at a
+        time on two cores, as ``uavugv plan`` does on this machine.
     executor
         A ``concurrent.futures.Executor`` or a Dask scheduler address
         (``tcp://HOST:PORT``). Default: local processes.
@@ -162,6 +168,8 @@ def reproduce(
     check_run(suites, scales, methods, count)
     if jobs < 1:
         raise InputError(f"jobs must be at least 1, got {jobs}")
+    if workers < 1:
+        raise InputError(f"workers must be at least 1, got {workers}")
     out = Path(out)
     tasks = build_tasks(
         suites,
@@ -174,6 +182,8 @@ def reproduce(
         time_limit,
         tuple(fleets),
     )
+    for task in tasks:
+        task["workers"] = workers
     result = run_tasks(tasks, jobs=jobs, executor=executor, progress=progress)
     write_reports(result, out, name=name, figures=figures)
     return result

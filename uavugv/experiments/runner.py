@@ -96,7 +96,7 @@ def work_of(task: dict) -> dict:
     work["vehicles"] = tuple(task.get("vehicles", (1, 1, 1)))
     work["time_limit"] = task["time_limit"]
     work["plan_rel"] = task["plan_rel"]
-    for key in ("capacity_kj", "uav_speed"):
+    for key in ("capacity_kj", "uav_speed", "workers"):
         if key in task:
             work[key] = task[key]
     return work
@@ -127,9 +127,11 @@ def run_task(work: dict) -> dict:
             work["method"],
             uav=uav,
             time_limit=work["time_limit"],
-            # The runner's jobs use the cores: each task plans in one
-            # process, so its compute time is one core's.
-            workers=1,
+            # The runner's jobs use the cores: by default each task plans
+            # in one process, so its compute time is one core's; a task
+            # may ask for more (one job planning on every core, as
+            # ``uavugv plan`` does).
+            workers=work.get("workers", 1),
             uavs=k,
             ugvs=m,
             chargers=c,
