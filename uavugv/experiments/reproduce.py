@@ -72,8 +72,10 @@ def build_tasks(
     scenarios: Path,
     time_limit: float,
     fleets=((1, 1, 1),),
+    workers: int = 1,
 ) -> list[dict]:
-    """One task per scenario, recharge model, fleet and method."""
+    """One task per scenario, recharge model, fleet and method, each
+    planned with ``workers`` processes."""
     tasks = []
     for suite in suites:
         models = ("rate", "constant") if suite == "peer" else recharges
@@ -107,6 +109,7 @@ def build_tasks(
                             "time_limit": time_limit,
                             "fleet": label,
                             "vehicles": (k, m, c),
+                            "workers": workers,
                         }
                     )
     return tasks
@@ -181,9 +184,8 @@ def reproduce(
         Path(scenarios),
         time_limit,
         tuple(fleets),
+        workers,
     )
-    for task in tasks:
-        task["workers"] = workers
     result = run_tasks(tasks, jobs=jobs, executor=executor, progress=progress)
     write_reports(result, out, name=name, figures=figures)
     return result
