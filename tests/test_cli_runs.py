@@ -1,9 +1,14 @@
-"""``uavugv sweep`` from the command line."""
+"""``uavugv sweep`` from the command line, and the processes a run's
+plans use."""
 
 from __future__ import annotations
 
 import csv
 
+import pytest
+
+import uavugv.experiments.reproduce as reproduce_module
+import uavugv.experiments.sweep as sweep_module
 from uavugv.cli import main
 
 
@@ -31,3 +36,19 @@ def test_sweep_rejects_a_bad_capacity(capsys):
     except SystemExit as exc:
         assert exc.code == 2
     assert "must be positive" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("command", ["reproduce", "sweep"])
+def test_jobs_and_workers_reach_the_run(command, monkeypatch):
+    """``--jobs 1 --workers 2`` is handed to ``reproduce`` or ``sweep`` as
+    it is given (one plan at a time, each on two processes)."""
+    module = {"reproduce": reproduce_module, "sweep": sweep_module}[command]
+    seen = {}
+
+    def recording(**kwargs):
+        seen.update(kwargs)
+        return []
+
+    monkeypatch.setattr(module, command, recording)
+    assert main([command, "--jobs", "1", "--workers", "2"]) == 0
+    assert (seen["jobs"], seen["workers"]) == (1, 2)

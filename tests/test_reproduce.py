@@ -313,10 +313,14 @@ def test_a_worker_killed_mid_run_loses_no_plan(tmp_path):
     assert all((out / r["plan"]).exists() for r in rows)
 
 
-@pytest.mark.parametrize("bad", [{"jobs": 0}, {"workers": 0}])
+@pytest.mark.parametrize(
+    "bad", [{"jobs": 0}, {"workers": 0}, {"workers": 1.5}, {"jobs": True}]
+)
 def test_no_jobs_or_workers_is_refused_in_one_line(bad, tmp_path):
     name = next(iter(bad))
-    with pytest.raises(InputError, match=f"^{name} must be at least 1"):
+    with pytest.raises(
+        InputError, match=f"^{name} must be a whole number of at least 1"
+    ):
         reproduce(
             suites=("free",),
             scales=("small",),

@@ -11,7 +11,7 @@ import pytest
 matplotlib.use("Agg")
 
 from uavugv import InputError
-from uavugv.experiments.sweep import summary, sweep, swept
+from uavugv.experiments.sweep import summary, sweep, sweep_tasks, swept
 
 
 @pytest.fixture(scope="module")
@@ -108,3 +108,29 @@ def test_a_rerun_resumes(rows, monkeypatch):
 def test_bad_sweeps(kwargs, message, tmp_path):
     with pytest.raises(InputError, match=message):
         sweep(out=tmp_path, progress=False, **kwargs)
+
+
+def test_each_task_carries_the_processes_its_plan_may_use(tmp_path):
+    common = {
+        "suites": ("free",),
+        "scales": ("small",),
+        "count": 1,
+        "methods": ("best",),
+        "capacities": (287.7,),
+        "speeds": (10.0,),
+        "recharges": ("rate",),
+        "uavs": (1, 2),
+        "out": tmp_path,
+        "scenarios": tmp_path / "scenarios",
+        "time_limit": 5.0,
+    }
+    assert {t["workers"] for t in sweep_tasks(**common)} == {1}
+    two = sweep_tasks(**common, workers=2)
+    assert len(two) == 2 and {t["workers"] for t in two} == {2}
+
+
+def test_no_workers_is_refused_in_one_line(tmp_path):
+    with pytest.raises(
+        InputError, match=r"^workers must be a whole number of at least 1"
+    ):
+        sweep(out=tmp_path, scenarios=tmp_path / "s", workers=0)

@@ -11,7 +11,7 @@ import sys
 from itertools import product
 from pathlib import Path
 
-from .cli_args import fleet_args, positive, time_limit
+from .cli_args import fleet_args, positive, run_args, time_limit
 from .cli_files import (
     PlanProgress,
     add_from_osm,
@@ -220,6 +220,7 @@ def cmd_reproduce(args) -> int:
         methods=args.methods or METHODS,
         recharges=args.recharge,
         jobs=args.jobs,
+        workers=args.workers,
         executor=args.executor,
         out=args.out,
         scenarios=args.scenarios,
@@ -382,17 +383,7 @@ def _reproduce_parser(sub) -> None:
         default=["rate"],
         help="recharge models (the peer suite always gets both)",
     )
-    r.add_argument(
-        "--jobs",
-        type=positive(int),
-        default=2,
-        help="local worker processes (default 2)",
-    )
-    r.add_argument(
-        "--executor",
-        metavar="ADDRESS",
-        help="a Dask scheduler, tcp://HOST:PORT, instead of local processes",
-    )
+    run_args(r)
     r.add_argument(
         "--out",
         default="data/results",

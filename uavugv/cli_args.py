@@ -48,3 +48,27 @@ def time_limit(p, default: float | None, help: str) -> None:
         metavar="S",
         help=help,
     )
+
+
+def run_args(p: argparse.ArgumentParser) -> None:
+    """--jobs, --workers, --executor: where a benchmark's plans run."""
+    p.add_argument(
+        "--jobs",
+        type=positive(int),
+        default=2,
+        help="local worker processes, a plan each (default 2)",
+    )
+    p.add_argument(
+        "--workers",
+        type=positive(int),
+        default=1,
+        metavar="N",
+        help="processes each plan may use (default 1: the jobs use the "
+        "cores; --jobs 1 --workers 2 plans one at a time on two cores, "
+        "as uavugv plan does)",
+    )
+    p.add_argument(
+        "--executor",
+        metavar="ADDRESS",
+        help="a Dask scheduler, tcp://HOST:PORT, instead of local processes",
+    )

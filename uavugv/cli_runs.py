@@ -3,6 +3,7 @@ speeds, recharge models, numbers of UAVs, methods and scenarios."""
 
 from __future__ import annotations
 
+from .cli_args import run_args
 from .model.vehicles import UAV
 
 
@@ -22,6 +23,7 @@ def cmd_sweep(args) -> int:
         recharges=args.recharge,
         uavs=args.uavs,
         jobs=args.jobs,
+        workers=args.workers,
         executor=args.executor,
         out=args.out,
         scenarios=args.scenarios,
@@ -96,17 +98,7 @@ def add_sweep(sub, methods, positive) -> None:
         metavar="K",
         help="UAVs on the UGV (default 1)",
     )
-    p.add_argument(
-        "--jobs",
-        type=positive(int),
-        default=2,
-        help="local worker processes (default 2)",
-    )
-    p.add_argument(
-        "--executor",
-        metavar="ADDRESS",
-        help="a Dask scheduler, tcp://HOST:PORT, instead of local processes",
-    )
+    run_args(p)
     p.add_argument(
         "--out",
         default="data/results/sweep",

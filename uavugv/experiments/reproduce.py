@@ -20,7 +20,6 @@ import csv
 from itertools import product
 from pathlib import Path
 
-from ..errors import InputError
 from ..model.files import write_text
 from ..planners.api import METHODS
 from .report import (
@@ -30,7 +29,13 @@ from .report import (
     headline,
     paper_tables,
 )
-from .runner import SINGLE, check_run, fleet_label, run_tasks
+from .runner import (
+    SINGLE,
+    check_processes,
+    check_run,
+    fleet_label,
+    run_tasks,
+)
 from .suites import (
     GENERATED,
     SCALES,
@@ -169,10 +174,7 @@ def reproduce(
         One row per task, with the columns of :data:`COLUMNS`.
     """
     check_run(suites, scales, methods, count)
-    if jobs < 1:
-        raise InputError(f"jobs must be at least 1, got {jobs}")
-    if workers < 1:
-        raise InputError(f"workers must be at least 1, got {workers}")
+    check_processes(jobs, workers)
     out = Path(out)
     tasks = build_tasks(
         suites,

@@ -370,3 +370,14 @@ def check_run(suites, scales, methods, count: int) -> None:
                 )
     if not 1 <= count <= 10:
         raise InputError(f"count must be 1 to 10, got {count}")
+
+
+def check_processes(jobs: int, workers: int) -> None:
+    """One-line errors for a run's ``jobs`` or ``workers`` other than a
+    whole number of at least 1."""
+    for label, value in (("jobs", jobs), ("workers", workers)):
+        whole = isinstance(value, int) and not isinstance(value, bool)
+        if not whole or value < 1:
+            raise InputError(
+                f"{label} must be a whole number of at least 1, got {value!r}"
+            )

@@ -25,7 +25,7 @@ from pathlib import Path
 from ..errors import InputError
 from ..model.files import write_text
 from ..model.vehicles import UAV
-from .runner import check_run, fleet_label, run_tasks
+from .runner import check_processes, check_run, fleet_label, run_tasks
 from .suites import suite_files
 
 _DEFAULT = UAV()
@@ -64,8 +64,10 @@ def sweep_tasks(
     out: Path,
     scenarios: Path,
     time_limit: float,
+    workers: int = 1,
 ) -> list[dict]:
-    """One task per scenario, swept combination and method."""
+    """One task per scenario, swept combination and method, each planned
+    in up to ``workers`` processes."""
     tasks = []
     grid = list(product(capacities, speeds, recharges, uavs, methods))
     for suite, scale in product(suites, scales):
@@ -91,6 +93,7 @@ def sweep_tasks(
                         ),
                         "plan_rel": str(rel),
                         "time_limit": time_limit,
+                        "workers": workers,
                     }
                 )
     return tasks
@@ -117,6 +120,7 @@ def sweep(
     recharges=("rate",),
     uavs=(1,),
     jobs: int = 2,
+    workers: int = 1,
     executor=None,
     out="data/results/sweep",
     scenarios="data/scenarios",
@@ -134,9 +138,11 @@ def sweep(
     capacities, speeds, recharges, uavs
         The swept values: UAV capacity (kJ), speed (m/s), recharge model
         (``rate``, ``constant``) and number of UAVs on the UGV.
-    jobs, executor
-        Local processes, or a ``concurrent.futures`` executor or Dask
-        scheduler address (``tcp://HOST:PORT``).
+    jobs, workers, executor
+        Local processes, the processes each plan may use (as
+        :func:`~uavugv.experiments.reproduce.reproduce`'s ``workers``),
+        or a ``concurrent.futures`` executor or Dask scheduler address
+        (``tcp://HOST:PORT``).
     out, name
         Folder for ``plans/``, ``{name}.csv``, ``{name}.md`` and
         ``{name}.png``.
@@ -156,6 +162,7 @@ def sweep(
     }
     check_run(suites, scales, methods, count)
     _check(values)
+    check_processes(jobs, workers)
     out = Path(out)
     tasks = sweep_tasks(
         suites=suites,
@@ -165,6 +172,7 @@ def sweep(
         out=out,
         scenarios=Path(scenarios),
         time_limit=time_limit,
+        workers=workers,
         **values,
     )
     rows = run_tasks(tasks, jobs=jobs, executor=executor, progress=progress)
