@@ -43,7 +43,7 @@ ALLOWED = {
         "views",
     },
     "cli_files": {"errors", "model", "experiments", "views"},
-    "cli_runs": {"errors", "model", "experiments"},
+    "cli_runs": {"cli_args", "errors", "model", "experiments"},
     "cli_args": set(),
     "__init__": {
         "errors",

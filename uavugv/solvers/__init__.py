@@ -12,6 +12,8 @@
   drive), :mod:`~uavugv.solvers.arms` its arm part (what a UAV can save
   the UGV at the ends of a tree road's straight arms),
   :mod:`~uavugv.solvers.held_karp` the tour bound all use.
+- :mod:`~uavugv.solvers.flown`: the least distance any plan must fly on
+  a road, the UAV's range counted (set partitioning over the flights).
 - :mod:`~uavugv.solvers.routing`: search parameters shared by the
   routing models.
 
