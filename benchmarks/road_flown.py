@@ -91,7 +91,7 @@ def main() -> None:
         "least | UAV bound | lower bound | best |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
-    summary = []
+    summary, above = [], []
     for scale in SCALES:
         ratios = []
         for k in (2, 4, 6, 8, 10):
@@ -102,6 +102,8 @@ def main() -> None:
             plan = load_plan(ROOT / "data/results" / row["plan"])
             tour, got = contracted_tour(s), flown(plan)
             ratios.append((got / least.distance, least.distance / tour))
+            if least.uav_time / 60 > float(row["lower_bound_min"]):
+                above.append(name)
             mark = "" if least.proven else "*"
             lines.append(
                 f"| road {name} | {len(least.points)} | {least.flights} | "
@@ -117,6 +119,11 @@ def main() -> None:
             f"than the least flight, which is {100 * (mean[1] - 1):.1f} % "
             "above the tour without the range (means)."
         )
+    summary.append(
+        f"- The UAV bound is above the benchmark's lower bound on "
+        f"{len(above)} of {5 * len(SCALES)} scenarios"
+        + (f" ({', '.join(above)})." if above else ".")
+    )
     lines += ["", *summary]
     args.out.write_text("\n".join(lines) + "\n")
     print(args.out)
