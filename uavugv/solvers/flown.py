@@ -27,9 +27,9 @@ length of flights that visit every off-road point:
   two metres short of each point it visits: the total is taken two metres
   short per point.
 
-So every feasible plan flies at least :attr:`LeastFlown.distance`; with
+So every feasible plan flies at least ``LeastFlown.distance``; with
 the UAV's recharges (it starts full) its own time is at least
-:attr:`LeastFlown.uav_time`. Without the range, the least flight is a tour
+``LeastFlown.uav_time``. Without the range, the least flight is a tour
 through the off-road points with the road contracted to one node
 (:func:`~uavugv.solvers.held_karp.contracted_ascent` bounds that), so the
 difference between the two is what the range alone forces the UAV to fly.
