@@ -52,7 +52,7 @@ from ..errors import InputError
 from ..model.geometry import SAME_PLACE, distance_matrix
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV
-from .bounds import distance_to_road
+from .bounds import _rate, distance_to_road
 
 
 @dataclass(frozen=True)
@@ -108,18 +108,6 @@ def least_flown(
         If the scenario has no road, a point lies beyond a round trip from
         the road, or there are more possible flights than ``max_flights``.
     """
-    reach = uav.usable_energy / uav.power * uav.speed
-    distance, proven, flights, points = _least(
-        scenario, reach, max_flights, {"max_time_in_seconds": time_limit}
-    )
-    return LeastFlown(
-        distance, proven, flights, points, flying_time(uav, distance)
-    )
-
-
-def _least(scenario: Scenario, reach: float, max_flights: int, limits):
-    """(least flight, proven, possible flights, off-road points) for
-    flights of at most ``reach`` m; CP-SAT's parameters ``limits``."""
     road = scenario.road
     if road is None:
         raise InputError(
@@ -128,25 +116,27 @@ def _least(scenario: Scenario, reach: float, max_flights: int, limits):
         )
     idx = np.flatnonzero(scenario.point_nodes < 0)
     if not len(idx):
-        return 0.0, True, 0, ()
+        return LeastFlown(0.0, True, 0, (), 0.0)
     pts = scenario.points[idx]
     to_road = distance_to_road(pts, road).tolist()
     apart = distance_matrix(pts).tolist()
-    costs = possible_flights(to_road, apart, reach, max_flights)
-    total, proven = _partition(len(idx), costs, limits)
+    costs = possible_flights(to_road, apart, uav.range, max_flights)
+    total, proven = _partition(len(idx), costs, time_limit)
     distance = max(0.0, total - 2 * SAME_PLACE * len(idx))
-    return distance, proven, len(costs), tuple(int(i) for i in idx)
+    return LeastFlown(
+        distance,
+        proven,
+        len(costs),
+        tuple(int(i) for i in idx),
+        flying_time(uav, distance),
+    )
 
 
 def flying_time(uav: UAV, distance: float) -> float:
     """The least time a UAV that starts full spends flying ``distance`` m
     and recharging what it lacks for it, s."""
     tau = distance / uav.speed
-    if uav.recharge.model == "rate":
-        rho = uav.recharge.power
-    else:  # a recharge of its time puts back at most a full battery
-        rho = uav.capacity / uav.recharge.time
-    return tau + max(0.0, uav.power * tau - uav.usable_energy) / rho
+    return tau + max(0.0, uav.power * tau - uav.usable_energy) / _rate(uav)
 
 
 def possible_flights(to_road, apart, reach: float, max_flights: int):
@@ -191,7 +181,7 @@ def possible_flights(to_road, apart, reach: float, max_flights: int):
     return costs
 
 
-def _partition(n: int, costs: dict, limits: dict) -> tuple[float, bool]:
+def _partition(n: int, costs: dict, time_limit: float) -> tuple[float, bool]:
     """(a lower bound on the least total cost of flights that visit each
     of ``n`` points once, whether it is proven optimal)."""
     model = cp_model.CpModel()
@@ -205,8 +195,7 @@ def _partition(n: int, costs: dict, limits: dict) -> tuple[float, bool]:
         sum(int(costs[m]) * x for x, m in zip(pick, masks, strict=True))
     )
     solver = cp_model.CpSolver()
-    for name, value in limits.items():
-        setattr(solver.parameters, name, value)
+    solver.parameters.max_time_in_seconds = time_limit
     solver.parameters.num_workers = 1
     status = solver.solve(model)
     if status == cp_model.OPTIMAL:
