@@ -7,6 +7,7 @@ Usage::
         [--suites free road] [--scales medium large]
         [--fleets 1x1c1 2x1c1 ...] [--methods paper-cp best]
         [--name fleets]
+    python benchmarks/bench_fleets.py --rewrite [--name fleets]
 
 Plans ``best`` and ``paper-cp`` with one UAV and one UGV (read back from
 the committed benchmark's plan files, which the same code wrote), 2, 3 and
@@ -14,7 +15,9 @@ the committed benchmark's plan files, which the same code wrote), 2, 3 and
 UAVs on 2 UGVs; writes ``data/results/fleets.{csv,md}`` and the plan files
 under ``data/results/plans`` (fleet plans end in ``-{k}x{m}c{c}``). The
 options pick a part of that (``--name`` then names its own results, for
-instance ``fleets-free-large``).
+instance ``fleets-free-large``). ``--rewrite`` plans nothing: it writes
+``{name}.md`` again from ``{name}.csv`` (after a change of the report's
+layout, say).
 """
 
 from __future__ import annotations
@@ -24,7 +27,11 @@ import argparse
 import matplotlib
 
 from uavugv.experiments.report import fleet_of_label
-from uavugv.experiments.reproduce import reproduce
+from uavugv.experiments.reproduce import (
+    read_results,
+    reproduce,
+    write_reports,
+)
 
 FLEETS = (
     (1, 1, 1),
@@ -60,7 +67,16 @@ def main() -> None:
     parser.add_argument(
         "--methods", nargs="+", default=["paper-cp", "best"], help="methods"
     )
+    parser.add_argument(
+        "--rewrite",
+        action="store_true",
+        help="write {name}.md again from {name}.csv, planning nothing",
+    )
     args = parser.parse_args()
+    if args.rewrite:
+        rows = read_results(f"data/results/{args.name}.csv")
+        write_reports(rows, "data/results", name=args.name, figures=False)
+        return
     try:
         fleets = tuple(fleet_of_label(label) for label in args.fleets)
     except ValueError:

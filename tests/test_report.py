@@ -5,6 +5,7 @@ import pytest
 from uavugv.experiments.report import (
     best_table,
     compute_table,
+    fleet_scenario_table,
     headline,
     improvements,
     paper_tables,
@@ -54,3 +55,24 @@ def test_tables_name_every_scenario_and_the_mean():
     assert "0.0" in headline(ROWS)
     assert "small" in best_table(ROWS)
     assert "small" in compute_table(ROWS)
+
+
+def test_the_fleet_scenario_table_shows_each_fleet_and_its_mean():
+    """One column per fleet, one UAV first; a scenario a fleet found no
+    plan for says so, one it did not plan shows ``-``, and the mean is
+    over the scenarios every fleet planned."""
+    rows = [
+        {**_row("a", "best", 100.0, 1.0), "fleet": "1x1c1"},
+        {**_row("a", "best", 80.0, 1.0), "fleet": "2x1c2"},
+        {**_row("b", "best", 200.0, 1.0), "fleet": "1x1c1"},
+        {**_row("b", "best", 150.0, 1.0), "fleet": "2x1c2"},
+        {**_row("c", "best", 300.0, 1.0), "fleet": "1x1c1"},
+        {**_row("c", "best", 0.0, 1.0, feasible=False), "fleet": "2x1c2"},
+        {**_row("d", "best", 50.0, 1.0), "fleet": "2x1c2"},
+    ]
+    text = fleet_scenario_table(rows)
+    assert "| scenario | 1x1c1 | 2x1c2 |" in text
+    assert "| free | small | best | a | 100.0 | 80.0 |" in text
+    assert "| free | small | best | c | 300.0 | infeasible |" in text
+    assert "| free | small | best | d | - | 50.0 |" in text
+    assert "| free | small | best | **mean** (2) | 150.0 | 115.0 |" in text

@@ -158,6 +158,16 @@ def test_fleets_get_their_own_files_and_table(tmp_path):
     text = (out / "results.md").read_text()
     assert "| free | small | paper-cp | 2x1c2 | 1 |" in text
     assert text.startswith("# Benchmark results (2 plans)"), "every row"
+    # The fleets lead, each scenario's missions too; the one-pair tables
+    # that would be empty (no ugv-only, no best here) are left out.
+    sections = [line for line in text.splitlines() if line.startswith("## ")]
+    assert sections[:2] == [
+        "## Fleets: mean mission against the number of vehicles",
+        "## Fleets: mission per scenario (min)",
+    ]
+    missions = " | ".join(f"{r['mission_time_min']:.1f}" for r in rows)
+    assert f"| free | small | paper-cp | small-01 | {missions} |" in text
+    assert not any("ugv-only" in s or "best" in s for s in sections)
     # A rerun reads the fleet plan back instead of planning it again.
     again = reproduce(
         suites=("free",),

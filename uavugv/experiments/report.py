@@ -387,3 +387,53 @@ def fleet_table(rows, single: str = "1x1c1") -> str:
                 f"{statistics.mean(gaps) if gaps else float('nan'):.1f} |"
             )
     return "\n".join(lines)
+
+
+def fleet_scenario_table(rows, single: str = "1x1c1") -> str:
+    """Per suite, scale and method: each scenario's mission (min) with
+    each fleet, one column per fleet from one UAV and one UGV up
+    (``infeasible`` where the fleet found no plan, ``-`` where it was not
+    planned), and their means over the scenarios every fleet planned."""
+    by = {(*_key(r), r["method"], r.get("fleet") or single): r for r in rows}
+    fleets = sorted({r.get("fleet") or single for r in rows}, key=_fleet_order)
+    lines = [
+        "| suite | scale | method | scenario | " + " | ".join(fleets) + " |",
+        "|---|---|---|---|" + "---|" * len(fleets),
+    ]
+    groups = sorted(
+        {(r["suite"], r["scale"], r["recharge"], r["method"]) for r in rows},
+        key=lambda g: (g[0], ("small", "medium", "large").index(g[1]), g[3]),
+    )
+    for suite, scale, recharge, method in groups:
+        planned = {}
+        for name in _names(rows, suite, scale, recharge):
+            got = [
+                by.get((suite, scale, name, recharge, method, f))
+                for f in fleets
+            ]
+            if not any(got):
+                continue
+            cells = [
+                "-"
+                if r is None
+                else f"{float(r['mission_time_min']):.1f}"
+                if r["feasible"]
+                else "infeasible"
+                for r in got
+            ]
+            lines.append(
+                f"| {suite} | {scale} | {method} | {name} | "
+                + " | ".join(cells)
+                + " |"
+            )
+            if all(r is not None and r["feasible"] for r in got):
+                planned[name] = [float(r["mission_time_min"]) for r in got]
+        if planned:
+            means = [statistics.mean(c) for c in zip(*planned.values())]
+            lines.append(
+                f"| {suite} | {scale} | {method} | **mean** "
+                f"({len(planned)}) | "
+                + " | ".join(f"{m:.1f}" for m in means)
+                + " |"
+            )
+    return "\n".join(lines)

@@ -25,8 +25,10 @@ from ..planners.api import METHODS
 from .report import (
     best_table,
     compute_table,
+    fleet_scenario_table,
     fleet_table,
     headline,
+    improvements,
     paper_tables,
 )
 from .runner import (
@@ -207,26 +209,24 @@ def write_reports(
     tmp.replace(out / f"{name}.csv")
     fleet_rows = [r for r in rows if r.get("fleet", SINGLE) != SINGLE]
     rows = [r for r in rows if r.get("fleet", SINGLE) == SINGLE]
-    text = [
-        f"# Benchmark results ({len(rows) + len(fleet_rows)} plans)\n",
-        "Written by `uavugv reproduce`. Improvement % is over `ugv-only` on "
-        "the same scenario (positive: shorter, or less energy).\n",
-        "## Mean improvements, free suite, next to the paper's (CP)\n",
-        headline(rows),
-        "",
-        "## `best` against `paper-cp` (time, energy, compute, gap)\n",
-        best_table(rows),
-        "",
-        "## Computational time (s)\n",
-        compute_table(rows),
-        "",
-        paper_tables(rows),
-    ]
+    text = [f"# Benchmark results ({len(rows) + len(fleet_rows)} plans)\n"]
     if fleet_rows:
+        text += _fleet_sections(rows, fleet_rows)
+    else:
         text += [
+            "Written by `uavugv reproduce`. Improvement % is over "
+            "`ugv-only` on the same scenario (positive: shorter, or less "
+            "energy).\n",
+            "## Mean improvements, free suite, next to the paper's (CP)\n",
+            headline(rows),
             "",
-            "## Fleets: mean mission against the number of vehicles\n",
-            fleet_table(rows + fleet_rows),
+            "## `best` against `paper-cp` (time, energy, compute, gap)\n",
+            best_table(rows),
+            "",
+            "## Computational time (s)\n",
+            compute_table(rows),
+            "",
+            paper_tables(rows),
         ]
     if figures:
         from ..views.plotting.plot_results import write_figures
@@ -235,6 +235,39 @@ def write_reports(
         for path in write_figures(rows, out / "figures"):
             text.append(f"![{_caption(path.stem)}](figures/{path.name})\n")
     write_text(out / f"{name}.md", "\n".join(text) + "\n")
+
+
+def _fleet_sections(rows, fleet_rows) -> list[str]:
+    """A fleet run's report: the fleets first (means, then each
+    scenario), then those of the one-pair tables that have rows (a fleet
+    run seldom plans ``ugv-only``, which the paper's tables are over)."""
+    text = [
+        "Written by `uavugv reproduce`. A fleet `KxMcC` is K UAVs and M "
+        "UGVs with C chargers each; `1x1c1` is one UAV and one UGV, which "
+        "every fleet is weighed against on the same scenarios.\n",
+        "## Fleets: mean mission against the number of vehicles\n",
+        fleet_table(rows + fleet_rows),
+        "",
+        "## Fleets: mission per scenario (min)\n",
+        fleet_scenario_table(rows + fleet_rows),
+    ]
+    improved = improvements(rows, "mission_time_min")
+    if any(k[0] == "free" and k[3:] == ("rate", "paper-cp") for k in improved):
+        text += [
+            "",
+            "## One UAV and one UGV: mean improvements over `ugv-only`, "
+            "free suite, next to the paper's (CP)\n",
+            headline(rows),
+        ]
+    for title, table in (
+        ("`best` against `paper-cp`", best_table(rows)),
+        ("computational time (s)", compute_table(rows)),
+    ):
+        if len(table.splitlines()) > 2:  # more than the header
+            text += ["", f"## One UAV and one UGV: {title}\n", table]
+    if improved:  # the paper's tables, over ugv-only
+        text += ["", paper_tables(rows)]
+    return text
 
 
 def _caption(stem: str) -> str:
