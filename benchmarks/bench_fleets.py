@@ -23,6 +23,7 @@ layout, say).
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 import matplotlib
 
@@ -74,7 +75,10 @@ def main() -> None:
     )
     args = parser.parse_args()
     if args.rewrite:
-        rows = read_results(f"data/results/{args.name}.csv")
+        results = Path("data/results") / f"{args.name}.csv"
+        if not results.is_file():
+            parser.error(f"--rewrite: no {results} (run from the checkout)")
+        rows = read_results(results)
         write_reports(rows, "data/results", name=args.name, figures=False)
         return
     try:
