@@ -146,8 +146,10 @@ def mission_lower_bound(scenario: Scenario, uav: UAV, ugv: UGV) -> LowerBound:
     return fleet_lower_bound(scenario, (uav,), (ugv,))
 
 
-def _rate(uav: UAV) -> float:
-    """The most energy a recharge puts back per second, W."""
+def recharge_rate(uav: UAV) -> float:
+    """The most energy a recharge puts back per second, W: the rate
+    model's power; for the constant model capacity / time (a recharge of
+    at least that time puts back at most a full battery)."""
     if uav.recharge.model == "rate":
         return uav.recharge.power
     return uav.capacity / uav.recharge.time
@@ -205,7 +207,7 @@ def fleet_lower_bound(
     flight = off_road_flight(scenario) / k / v_air
     per_metre = min(u.power / u.speed for u in uavs)
     most = max(u.usable_energy for u in uavs)
-    rho = max(_rate(u) for u in uavs)
+    rho = max(recharge_rate(u) for u in uavs)
     work = flight + max(0.0, (per_metre * flight * v_air - most) / rho)
     walks = reach_walk(scenario, uavs) if reach else (0.0, 0.0)
     stand = 0.0
@@ -255,7 +257,7 @@ def _best_of(vehicles):
         return first.replace(speed=speed)
     per_metre = min(v.power / v.speed for v in vehicles)
     energy = max(v.usable_energy for v in vehicles)
-    rate = max(_rate(v) for v in vehicles)
+    rate = max(recharge_rate(v) for v in vehicles)
     return UAV(
         speed=speed,
         capacity=energy,
@@ -272,8 +274,8 @@ def _least_covering_time(length: float, uavs, ugvs) -> float:
     ride = max(g.speed for g in ugvs)
     unlike = False
     for u in uavs:
-        share = 1 + u.power / _rate(u)
-        reach += u.speed * u.usable_energy / (_rate(u) * share)
+        share = 1 + u.power / recharge_rate(u)
+        reach += u.speed * u.usable_energy / (recharge_rate(u) * share)
         covered += u.speed / share
         unlike = unlike or u.speed / share < ride
     closed = float(max((length - reach) / covered, 0.0))
@@ -286,11 +288,12 @@ def _least_covering_time(length: float, uavs, ugvs) -> float:
         total = t * driving
         for u in uavs:
             first = min(t, u.endurance)
-            share = 1 + u.power / _rate(u)
+            share = 1 + u.power / recharge_rate(u)
             most = max(ride * t, u.speed * first + ride * (t - first))
             if t >= u.endurance:
                 most = max(
-                    most, u.speed * (t + u.usable_energy / _rate(u)) / share
+                    most,
+                    u.speed * (t + u.usable_energy / recharge_rate(u)) / share,
                 )
             total += most
         return total

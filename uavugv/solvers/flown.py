@@ -52,7 +52,7 @@ from ..errors import InputError
 from ..model.geometry import SAME_PLACE, distance_matrix
 from ..model.scenario import Scenario
 from ..model.vehicles import UAV
-from .bounds import _rate, distance_to_road
+from .bounds import distance_to_road, recharge_rate
 
 
 @dataclass(frozen=True)
@@ -136,7 +136,9 @@ def flying_time(uav: UAV, distance: float) -> float:
     """The least time a UAV that starts full spends flying ``distance`` m
     and recharging what it lacks for it, s."""
     tau = distance / uav.speed
-    return tau + max(0.0, uav.power * tau - uav.usable_energy) / _rate(uav)
+    return tau + max(0.0, uav.power * tau - uav.usable_energy) / recharge_rate(
+        uav
+    )
 
 
 def possible_flights(to_road, apart, reach: float, max_flights: int):
