@@ -331,6 +331,15 @@ def _column(by, group, names, fleet, key) -> list[float]:
     ]
 
 
+def _groups(rows) -> list[tuple[str, str, str, str]]:
+    """The (suite, scale, recharge, method) groups of ``rows``, by suite,
+    then scale from small up, then method."""
+    return sorted(
+        {(r["suite"], r["scale"], r["recharge"], r["method"]) for r in rows},
+        key=lambda g: (g[0], ("small", "medium", "large").index(g[1]), g[3]),
+    )
+
+
 def fleet_table(rows, single: str = "1x1c1") -> str:
     """Per suite, scale and method: the mean mission of each fleet
     (``{uavs}x{ugvs}c{chargers}``) over the scenarios every fleet planned,
@@ -351,11 +360,7 @@ def fleet_table(rows, single: str = "1x1c1") -> str:
         "slower than 1x1c1 | valid | compute max s | gap % |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    groups = sorted(
-        {(r["suite"], r["scale"], r["recharge"], r["method"]) for r in rows},
-        key=lambda g: (g[0], ("small", "medium", "large").index(g[1]), g[3]),
-    )
-    for suite, scale, recharge, method in groups:
+    for suite, scale, recharge, method in _groups(rows):
         names = [
             n
             for n in _names(rows, suite, scale, recharge)
@@ -400,11 +405,7 @@ def fleet_scenario_table(rows, single: str = "1x1c1") -> str:
         "| suite | scale | method | scenario | " + " | ".join(fleets) + " |",
         "|---|---|---|---|" + "---|" * len(fleets),
     ]
-    groups = sorted(
-        {(r["suite"], r["scale"], r["recharge"], r["method"]) for r in rows},
-        key=lambda g: (g[0], ("small", "medium", "large").index(g[1]), g[3]),
-    )
-    for suite, scale, recharge, method in groups:
+    for suite, scale, recharge, method in _groups(rows):
         planned = {}
         for name in _names(rows, suite, scale, recharge):
             got = [
