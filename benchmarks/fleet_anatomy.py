@@ -22,6 +22,7 @@ import csv
 from pathlib import Path
 from statistics import mean
 
+from uavugv.model.fleet import FleetPlan
 from uavugv.model.legs import Mode
 from uavugv.model.mission import load_plan
 
@@ -32,25 +33,25 @@ PARTS = ("mission", "drive", "standing", "flight", "recharge")
 
 def parts(path: Path) -> dict[str, float]:
     """A one-UGV plan's mission time and its parts, min: the UGV's drive
-    and standing, the UAVs' flight and recharges (summed over UAVs)."""
+    and standing, the UAVs' flight (the plan's metrics, summed over its
+    UAVs) and recharges."""
     plan = load_plan(path)
-    if hasattr(plan, "legs"):
-        ugvs = [v for k, v in plan.legs.items() if k.startswith("ugv")]
-        uavs = [v for k, v in plan.legs.items() if k.startswith("uav")]
+    if isinstance(plan, FleetPlan):
+        if plan.fleet.m != 1:
+            raise ValueError(f"{path.name}: one UGV expected")
+        uavs = [plan.legs[vid] for vid in plan.fleet.uav_ids]
     else:
-        ugvs, uavs = [plan.ugv_legs], [plan.uav_legs]
-    if len(ugvs) != 1:
-        raise ValueError(f"{path.name}: one UGV expected")
-
-    def total(timelines, mode) -> float:
-        return sum(g.duration for t in timelines for g in t if g.mode == mode)
-
+        uavs = [plan.uav_legs]
+    m = plan.metrics
+    recharge = sum(
+        leg.duration for t in uavs for leg in t if leg.mode == Mode.RECHARGE
+    )
     return {
-        "mission": plan.mission_time / 60,
-        "drive": total(ugvs, Mode.DRIVE) / 60,
-        "standing": total(ugvs, Mode.WAIT) / 60,
-        "flight": total(uavs, Mode.FLY) / 60,
-        "recharge": total(uavs, Mode.RECHARGE) / 60,
+        "mission": m.mission_time / 60,
+        "drive": m.ugv_drive_time / 60,
+        "standing": m.ugv_wait_time / 60,
+        "flight": m.uav_flight_time / 60,
+        "recharge": recharge / 60,
     }
 
 
